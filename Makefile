@@ -1,0 +1,86 @@
+# hhosim - top-level build. `make` builds build/libhhosim.a and build/hhosim;
+# `make check` runs every test; `make run` runs the main job. See README.md.
+
+BUILD    ?= build
+CC       ?= cc
+OPT      ?= -O2
+CFLAGS   ?= $(OPT) -g
+WARN     := -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+# _POSIX_C_SOURCE: clock_gettime, sigwait, strdup-free POSIX calls in server/ under -std=c11
+CPPFLAGS := -D_POSIX_C_SOURCE=200809L -Icore -Iserver -I$(BUILD)/gen
+PKGS     := jansson libmicrohttpd
+
+ifeq ($(SANITIZE),1)
+SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+endif
+
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+ALL_CFLAGS = $(WARN) $(CFLAGS) $(SANFLAGS) $(CPPFLAGS)
+LDLIBS     = -lm -lpthread
+
+CORE_SRC   := $(wildcard core/*.c)
+CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/cycle_data.o
+SERVER_SRC := $(wildcard server/*.c)
+SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o)
+# everything of server/ but the program's entry point, for the tests to link against
+SERVER_LIB_OBJ := $(filter-out $(BUILD)/server/main.o,$(SERVER_OBJ))
+UNIT_SRC   := $(wildcard tests/unit/test_*.c)
+UNIT_BIN   := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+CYCLE_CSV  := $(wildcard data/cycles/*.csv)
+
+.PHONY: all check run deps clean san-check tests
+all: $(BUILD)/libhhosim.a $(BUILD)/hhosim
+
+$(BUILD)/gen/cycle_data.c: tools/gen_cycles.sh $(CYCLE_CSV)
+	@mkdir -p $(@D)
+	sh tools/gen_cycles.sh data/cycles > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/gen/cycle_data.o: $(BUILD)/gen/cycle_data.c
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/core/%.o: core/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/server/%.o: server/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/libhhosim.a: $(CORE_OBJ)
+	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/hhosim: $(SERVER_OBJ) $(BUILD)/libhhosim.a
+	$(CC) $(CFLAGS) $(SANFLAGS) -o $@ $^ $(PKG_LIBS) $(LDLIBS)
+
+$(BUILD)/tests/%: tests/unit/%.c $(SERVER_LIB_OBJ) $(BUILD)/libhhosim.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -Itests -MMD -MP -o $@ $< $(SERVER_LIB_OBJ) \
+	    $(BUILD)/libhhosim.a $(PKG_LIBS) -lcmocka $(LDLIBS)
+
+tests: all $(UNIT_BIN)
+
+deps:
+	sh tools/deps.sh install build test
+
+# Installs missing packages first when run as root; otherwise says what to install.
+.deps-ok:
+	@sh tools/deps.sh ensure build test
+
+check: .deps-ok
+	$(MAKE) tests
+	sh tests/run.sh $(BUILD)
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+san-check: .deps-ok
+	$(MAKE) BUILD=build-san SANITIZE=1 OPT=-O1 check
+
+run: .deps-ok
+	$(MAKE) all
+	$(BUILD)/hhosim break-even < tests/requests/break_even_paper.json | tools/be_table.sh
+
+clean:
+	rm -rf build build-san build-clang
+
+.PHONY: .deps-ok
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,68 @@
+/*
+ * cycle.h - driving cycles: the built-in library (regulation tables embedded at build time
+ * from the data/cycles CSV files) and caller-built custom cycles, with statistics, validation and
+ * interpolation.
+ *
+ * A cycle is a view: it points at arrays it does not own. Built-in cycles point at static
+ * const data; a custom cycle points at whatever its builder (the server's decoder) owns.
+ */
+#ifndef HS_CYCLE_H
+#define HS_CYCLE_H
+
+#include <stddef.h>
+
+#include "hs_status.h"
+
+/* Most points a custom cycle may have; 1 Hz for 24 h. Documented in the README and API. */
+#define HS_CYCLE_MAX_POINTS 86401
+/* Highest gear number a cycle's gear array may name (0 = neutral or clutch disengaged). */
+#define HS_CYCLE_MAX_GEAR 10
+/* Largest road grade magnitude accepted, as a fraction (0.3 = 30 %, steeper than any
+ * public road). */
+#define HS_CYCLE_MAX_GRADE 0.3
+/* Highest speed accepted, m/s (500 km/h: far above any car's cycle). */
+#define HS_CYCLE_MAX_SPEED (500.0 / 3.6)
+/* km/h per m/s. */
+#define HS_KMH_PER_MS 3.6
+
+typedef struct hs_cycle {
+    const char *name;          /* library name, or "custom" */
+    const char *description;   /* one line: regulation and phases */
+    size_t n;                  /* number of points, >= 2 */
+    const double *t_s;         /* time, s, strictly increasing, t_s[0] >= 0 */
+    const double *v_ms;        /* target speed, m/s, >= 0 */
+    const signed char *gear;   /* prescribed gear per interval [t_i, t_i+1), 0 = none; or NULL */
+    const double *grade;       /* road grade, rise over run, per point; or NULL (flat) */
+} hs_cycle;
+
+typedef struct hs_cycle_stats {
+    double duration_s;   /* t_s[n-1] - t_s[0] */
+    double distance_m;   /* trapezoid of the linear trace */
+    double v_max_ms;
+    double v_mean_ms;    /* distance / duration */
+    double idle_share;   /* share of points with v = 0 */
+} hs_cycle_stats;
+
+/* Number of built-in cycles, and the i-th (0 <= i < count) in library order. */
+size_t hs_cycle_builtin_count(void);
+const hs_cycle *hs_cycle_builtin_at(size_t i);
+
+/* The built-in cycle called name (aliases: "wltc" = "wltc-class3b"), or NULL. */
+const hs_cycle *hs_cycle_builtin(const char *name);
+
+/* Check a (custom) cycle: 2..HS_CYCLE_MAX_POINTS points, finite values, t strictly
+ * increasing from >= 0, 0 <= v <= HS_CYCLE_MAX_SPEED, gear in [0, max_gear], |grade| <=
+ * HS_CYCLE_MAX_GRADE. On failure *d names the member ("t_s", "v_ms", "gear", "grade"). */
+hs_status hs_cycle_check(const hs_cycle *c, int max_gear, hs_diag *d);
+
+/* Statistics of a valid cycle. */
+void hs_cycle_stats_of(const hs_cycle *c, hs_cycle_stats *out);
+
+/* Target speed (m/s) at time t, linear between points, clamped to the ends. *hint is the
+ * index of the last interval found (start at 0); sequential calls are then O(1). */
+double hs_cycle_speed_at(const hs_cycle *c, double t, size_t *hint);
+
+/* Index i of the interval [t_i, t_i+1) holding t (clamped to [0, n-2]); *hint as above. */
+size_t hs_cycle_interval(const hs_cycle *c, double t, size_t *hint);
+
+#endif

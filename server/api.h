@@ -1,0 +1,30 @@
+/*
+ * api.h - the operations of hhosim, one function each, shared by the command line and the
+ * daemon so that both give byte-identical answers and identical error messages.
+ *
+ * Each operation reads a request body (JSON text, len bytes, not necessarily
+ * NUL-terminated), appends the JSON answer to out, and returns HS_OK; on failure it leaves
+ * out untouched, records the errors in err and returns a status that problem_code_of(err)
+ * refines (malformed JSON, invalid value, not found, limit).
+ */
+#ifndef HS_API_H
+#define HS_API_H
+
+#include <stddef.h>
+
+#include "buf.h"
+#include "json_read.h"
+
+/* Largest power grid of a break-even request (points per curve). */
+#define API_BE_MAX_POINTS 100000
+
+/* POST /v1/break-even, `hhosim break-even`: the paper's Fig. 5 curves. */
+hs_status api_break_even(const char *body, size_t len, buf *out, jr_ctx *err);
+
+/* GET /v1/cycles, `hhosim cycles`: every built-in cycle with its statistics. */
+hs_status api_cycles(buf *out);
+
+/* GET /v1/cycles/{name}, `hhosim cycle NAME`: the cycle's t_s, v_kmh and gear arrays. */
+hs_status api_cycle(const char *name, buf *out, jr_ctx *err);
+
+#endif

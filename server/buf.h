@@ -1,0 +1,33 @@
+/*
+ * buf.h - a growable byte buffer. The buffer owns `data` (malloc'd); buf_free releases it.
+ * An allocation failure sets `oom` and turns every later append into a no-op, so encoders
+ * check once at the end instead of after every write.
+ */
+#ifndef HS_BUF_H
+#define HS_BUF_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+typedef struct buf {
+    char *data;   /* NUL-terminated when len > 0 and !oom */
+    size_t len;
+    size_t cap;
+    int oom;
+} buf;
+
+#define BUF_INIT {NULL, 0, 0, 0}
+
+/* Make room for n more bytes; returns a pointer to write them at, or NULL (oom set). */
+char *buf_reserve(buf *b, size_t n);
+/* Append n bytes / a C string / one byte / printf output. */
+void buf_append(buf *b, const void *p, size_t n);
+void buf_puts(buf *b, const char *s);
+void buf_putc(buf *b, char c);
+void buf_printf(buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Forget the contents, keep the memory. */
+void buf_reset(buf *b);
+/* Release the memory; the buffer is then empty and reusable. */
+void buf_free(buf *b);
+
+#endif

@@ -1,0 +1,95 @@
+/*
+ * main.c - the hhosim command: one program, one subcommand per operation. Every operation
+ * is an api_* function, so the command line prints exactly what the daemon answers.
+ * Exit status: 0 success, 2 bad input (message on stderr, nothing on stdout), 1 other.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "api.h"
+#include "cli_io.h"
+#include "hs_version.h"
+#include "problem.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: hhosim COMMAND [ARGS]\n"
+          "  break-even [FILE|-]   break-even BTE gain curves (paper eqs 3-15, Fig. 5)\n"
+          "  cycles                the built-in driving cycles with their statistics\n"
+          "  cycle NAME            one cycle's t_s, v_kmh (and gear) arrays\n"
+          "  version               print the version\n"
+          "Requests are JSON, read from FILE or standard input; answers are JSON on stdout.\n",
+          f);
+}
+
+/* Print an answer, or the errors; return the exit status. */
+static int finish(hs_status st, buf *out, const jr_ctx *err)
+{
+    int rc = 0;
+    if (st == HS_OK) {
+        fwrite(out->data, 1, out->len, stdout);
+    } else {
+        buf lines = BUF_INIT;
+        if (err)
+            problem_write_lines(&lines, err);
+        if (lines.len)
+            fputs(lines.data, stderr);
+        else
+            fprintf(stderr, "hhosim: %s\n", hs_status_name(st));
+        buf_free(&lines);
+        rc = (st == HS_E_NOMEM || st == HS_E_INTERNAL) ? 1 : 2;
+    }
+    buf_free(out);
+    return fflush(stdout) == 0 ? rc : 1;
+}
+
+typedef hs_status (*body_op)(const char *, size_t, buf *, jr_ctx *);
+
+static int run_body_op(body_op op, int argc, char **argv)
+{
+    if (argc > 3) {
+        usage(stderr);
+        return 2;
+    }
+    buf in = BUF_INIT, out = BUF_INIT;
+    if (cli_read_input(argc == 3 ? argv[2] : NULL, &in) != 0) {
+        buf_free(&in);
+        return 2;
+    }
+    jr_ctx err;
+    jr_init(&err);
+    hs_status st = op(in.data ? in.data : "", in.len, &out, &err);
+    buf_free(&in);
+    return finish(st, &out, &err);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "break-even") == 0)
+        return run_body_op(api_break_even, argc, argv);
+    if (strcmp(cmd, "cycles") == 0 && argc == 2) {
+        buf out = BUF_INIT;
+        return finish(api_cycles(&out), &out, NULL);
+    }
+    if (strcmp(cmd, "cycle") == 0 && argc == 3) {
+        buf out = BUF_INIT;
+        jr_ctx err;
+        jr_init(&err);
+        return finish(api_cycle(argv[2], &out, &err), &out, &err);
+    }
+    if (strcmp(cmd, "version") == 0 || strcmp(cmd, "--version") == 0) {
+        puts(HS_VERSION);
+        return 0;
+    }
+    if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    usage(stderr);
+    return 2;
+}

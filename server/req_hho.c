@@ -1,0 +1,120 @@
+/* req_hho.c - decoding and encoding of the energy-balance fields (see req_hho.h). */
+#include "req_hho.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void req_hho_defaults(req_hho *r)
+{
+    memset(r, 0, sizeof *r);
+    r->p = hs_hho_params_paper();
+    r->flows_lpm[0] = 1.0;   /* the paper's three flows, Section 4 */
+    r->flows_lpm[1] = 5.0;
+    r->flows_lpm[2] = 30.0;
+    r->nflows = 3;
+    r->reference_gain_pct = HS_REF_GAIN_PCT_PAPER;
+}
+
+static const jr_range heating_value = {0.0, 1000.0, true, false};    /* MJ/kg */
+static const jr_range gain_range = {0.0, 100.0, true, false};        /* % */
+static const jr_range flow_range = {0.0, REQ_HHO_MAX_FLOW_LPM, true, false};
+static const jr_range pressure_range = {1e3, 1e7, false, false};     /* Pa: 0.01-100 bar */
+static const jr_range temperature_range = {150.0, 1000.0, false, false};  /* K */
+static const jr_range molar_mass_range = {0.1, 100.0, false, false};     /* g/mol */
+static const jr_range gamma_range = {0.0, 1e-3, true, false};        /* (kg/s)/(l/min) */
+
+static void req_hho_gas(jr_ctx *c, json_t *gas, req_hho *r)
+{
+    static const char *const keys[] = {"pressure_pa", "temperature_k", "molar_mass_g_mol", NULL};
+    size_t mark = jr_push_key(c, "gas");
+    if (jr_object(c, gas, keys)) {
+        double p = 101325.0, t = 293.15, m = HS_M_H2 * 1e3;
+        if (!json_object_get(gas, "pressure_pa"))
+            jr_error_at(c, HS_E_INVALID, "pressure_pa", "is required");
+        if (!json_object_get(gas, "temperature_k"))
+            jr_error_at(c, HS_E_INVALID, "temperature_k", "is required");
+        bool ok = jr_number(c, gas, "pressure_pa", &p, pressure_range);
+        ok &= jr_number(c, gas, "temperature_k", &t, temperature_range);
+        ok &= jr_number(c, gas, "molar_mass_g_mol", &m, molar_mass_range);
+        if (ok) {
+            r->gas_given = true;
+            r->gas_pressure_pa = p;
+            r->gas_temperature_k = t;
+            r->gas_molar_mass_kg_mol = m * 1e-3;
+            r->p.gamma = hs_hho_gamma(p, t, m * 1e-3);
+        }
+    }
+    jr_pop(c, mark);
+}
+
+void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r)
+{
+    jr_number(c, root, "eta_ice0", &r->p.eta_ice0, JR_UNIT);
+    jr_number(c, root, "eta_aux", &r->p.eta_aux, JR_UNIT);
+    double hhv = r->p.hhv_h2 * 1e-6, lhv = r->p.lhv_h2 * 1e-6;
+    bool hv_ok = jr_number(c, root, "hhv_mj_kg", &hhv, heating_value);
+    hv_ok &= jr_number(c, root, "lhv_mj_kg", &lhv, heating_value);
+    if (hv_ok && lhv > hhv)
+        jr_error_at(c, HS_E_INVALID, "lhv_mj_kg", "must not exceed hhv_mj_kg");
+    r->p.hhv_h2 = hhv * 1e6;
+    r->p.lhv_h2 = lhv * 1e6;
+    jr_number(c, root, "reference_gain_pct", &r->reference_gain_pct, gain_range);
+
+    json_t *gas = json_object_get(root, "gas");
+    if (gas && !json_is_null(gas)) {
+        if (json_object_get(root, "gamma_kg_s_per_lpm"))
+            jr_error_at(c, HS_E_INVALID, "gas", "must not be given with gamma_kg_s_per_lpm");
+        else
+            req_hho_gas(c, gas, r);
+    } else {
+        jr_number(c, root, "gamma_kg_s_per_lpm", &r->p.gamma, gamma_range);
+    }
+
+    double *flows = NULL;
+    size_t n = 0;
+    if (jr_numbers(c, root, "hho_flows_lpm", &flows, &n, 1, REQ_HHO_MAX_FLOWS, flow_range) &&
+        flows) {
+        memcpy(r->flows_lpm, flows, n * sizeof *flows);
+        r->nflows = n;
+    }
+    free(flows);
+}
+
+void req_hho_write_inputs(jw *w, const req_hho *r)
+{
+    jw_number(w, "eta_ice0", r->p.eta_ice0);
+    jw_numbers(w, "hho_flows_lpm", r->flows_lpm, r->nflows, 1, 1.0);
+    jw_number(w, "reference_gain_pct", r->reference_gain_pct);
+    jw_number(w, "eta_aux", r->p.eta_aux);
+    jw_number(w, "hhv_mj_kg", r->p.hhv_h2 * 1e-6);
+    jw_number(w, "lhv_mj_kg", r->p.lhv_h2 * 1e-6);
+    jw_number(w, "gamma_kg_s_per_lpm", r->p.gamma);
+    if (r->gas_given) {
+        jw_object_begin(w, "gas");
+        jw_number(w, "pressure_pa", r->gas_pressure_pa);
+        jw_number(w, "temperature_k", r->gas_temperature_k);
+        jw_number(w, "molar_mass_g_mol", r->gas_molar_mass_kg_mol * 1e3);
+        jw_object_end(w);
+    }
+}
+
+void req_hho_write_curves(jw *w, const char *key, const req_hho *r, const double *power_w,
+                          size_t np, double *gain_scratch)
+{
+    jw_array_begin(w, key);
+    for (size_t f = 0; f < r->nflows; f++) {
+        double h2 = hs_hho_h2_flow(&r->p, r->flows_lpm[f]);
+        hs_hho_curves(&r->p, &r->flows_lpm[f], 1, power_w, np, gain_scratch);
+        jw_object_begin(w, NULL);
+        jw_number(w, "flow_lpm", r->flows_lpm[f]);
+        jw_number(w, "h2_kg_s", h2);
+        jw_number(w, "electrolyzer_power_kw", hs_hho_aux_power(&r->p, h2) * 1e-3);
+        jw_number(w, "crossover_power_kw",
+                  hs_hho_crossover_power(&r->p, h2, r->reference_gain_pct) * 1e-3);
+        jw_numbers(w, "power_kw", power_w, np, 1, 1e-3);
+        jw_numbers(w, "breakeven_gain_pct", gain_scratch, np, 1, 1.0);
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+}

@@ -1,0 +1,34 @@
+#!/bin/sh
+# deps.sh - the Debian 12 packages hhosim needs, and their installation.
+# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench; default build test)
+#   install: apt-get install them (as root).
+#   ensure:  do nothing if all are present; otherwise install as root, or print the one
+#            apt-get line to run and fail.
+set -eu
+mode=${1:-ensure}
+[ $# -gt 0 ] && shift
+groups=${*:-build test}
+pkgs=
+for g in $groups; do
+    case $g in
+    build) pkgs="$pkgs gcc make pkg-config libjansson-dev libmicrohttpd-dev" ;;
+    test) pkgs="$pkgs libcmocka-dev curl" ;;
+    bench) pkgs="$pkgs wrk" ;;
+    *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;
+    esac
+done
+missing=
+for p in $pkgs; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||
+        missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+if [ "$mode" = ensure ] && [ "$(id -u)" != 0 ]; then
+    echo "missing Debian packages:$missing" >&2
+    echo "run: sudo apt-get install -y$missing" >&2
+    exit 1
+fi
+echo "installing:$missing" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >&2
+apt-get install -y -qq $missing >&2
