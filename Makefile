@@ -28,8 +28,10 @@ SERVER_LIB_OBJ := $(filter-out $(BUILD)/server/main.o,$(SERVER_OBJ))
 UNIT_SRC   := $(wildcard tests/unit/test_*.c)
 UNIT_BIN   := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 CYCLE_CSV  := $(wildcard data/cycles/*.csv)
+BENCH_SRC  := $(wildcard bench/*.c)
+BENCH_BIN  := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 
-.PHONY: all check run deps clean san-check tests
+.PHONY: all check run deps clean san-check tests bench
 all: $(BUILD)/libhhosim.a $(BUILD)/hhosim
 
 $(BUILD)/gen/cycle_data.c: tools/gen_cycles.sh $(CYCLE_CSV)
@@ -59,6 +61,17 @@ $(BUILD)/tests/%: tests/unit/%.c $(SERVER_LIB_OBJ) $(BUILD)/libhhosim.a
 	    $(BUILD)/libhhosim.a $(PKG_LIBS) -lcmocka $(LDLIBS)
 
 tests: all $(UNIT_BIN)
+
+$(BUILD)/bench/%: bench/%.c $(SERVER_LIB_OBJ) $(BUILD)/libhhosim.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -MMD -MP -o $@ $< $(SERVER_LIB_OBJ) \
+	    $(BUILD)/libhhosim.a $(PKG_LIBS) $(LDLIBS)
+
+# Speed figures (README "Performance"): every bench/*.c program, then bench/*.sh scripts.
+bench: .deps-ok
+	@sh tools/deps.sh ensure bench
+	$(MAKE) all $(BENCH_BIN)
+	sh bench/run.sh $(BUILD)
 
 deps:
 	sh tools/deps.sh install build test
