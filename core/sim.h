@@ -1,0 +1,104 @@
+/*
+ * sim.h - the forward longitudinal simulation (paper Section 2): driver -> engine ->
+ * clutch -> gearbox -> vehicle, with intake/exhaust manifold dynamics, over a cycle.
+ *
+ * No I/O, no globals, no allocation, no locks: the caller owns every buffer, the run state
+ * lives on the stack, so concurrent runs on different threads are safe and every run with
+ * the same inputs gives bit-identical results. All quantities are SI (m/s, rad/s, N m, W,
+ * kg/s, Pa, K, J). See docs/model.md for the equations, scheme and validation.
+ */
+#ifndef HS_SIM_H
+#define HS_SIM_H
+
+#include <stddef.h>
+
+#include "cycle.h"
+#include "hs_status.h"
+#include "vehicle.h"
+
+/* Integration step bounds, s. Below 0.5 ms nothing changes (the stiffest state, the
+ * exhaust manifold, is integrated implicitly); above 0.25 s the 1 Hz trace is undersampled. */
+#define HS_SIM_DT_MIN 0.0005
+#define HS_SIM_DT_MAX 0.25
+/* Default step, s: halving it changes cycle fuel and maximum power by < 0.5 % (docs/model.md). */
+#define HS_SIM_DT_DEFAULT 0.1
+/* Largest number of steps one run may take (work limit; 24 h at the default step x 10). */
+#define HS_SIM_MAX_STEPS 10000000UL
+
+typedef struct hs_sim_opts {
+    double dt_s;               /* integration step, [HS_SIM_DT_MIN, HS_SIM_DT_MAX] */
+    double interval_s;         /* output sampling interval, >= dt_s; series points at
+                                  t0, t0 + interval, ... up to the cycle end */
+    const signed char *gear;   /* explicit gear per cycle interval [t_i, t_i+1) (n entries,
+                                  0 = neutral/clutch open), or NULL: then the cycle's gear
+                                  array, else the vehicle's engine-speed rule */
+    double extra_electrical_w; /* added constant electrical load (e.g. electrolyzer), >= 0 */
+} hs_sim_opts;
+
+/* dt_s = HS_SIM_DT_DEFAULT, interval_s = 1, gear = NULL, extra_electrical_w = 0. */
+hs_sim_opts hs_sim_opts_default(void);
+
+/* Points the series of this cycle will hold: floor(duration / interval + 1e-9) + 1. */
+size_t hs_sim_output_points(const hs_cycle *c, const hs_sim_opts *o);
+
+/* Caller-owned columns, each of `capacity` doubles (NULL = column not wanted); hs_sim_run
+ * sets n. Sampled at the step nearest each output time. */
+typedef struct hs_sim_series {
+    size_t capacity;
+    size_t n;
+    double *t_s;
+    double *v_ref_ms;
+    double *v_ms;
+    double *gear;           /* engaged gear, 0 = neutral */
+    double *clutch;         /* 1 = closed, 0 = open, between = slipping (torque share) */
+    double *engine_speed_rads;
+    double *engine_torque_nm;   /* brake torque at the crank */
+    double *engine_power_w;     /* P_U = torque * speed, signed */
+    double *fuel_kg_s;
+    double *bte;                /* P_U / (fuel * LHV); 0 when either is <= 0 */
+    double *p_im_pa;
+    double *p_em_pa;
+    double *t_im_k;
+    double *t_em_k;
+} hs_sim_series;
+
+/* Warning flags of hs_sim_summary.warnings. */
+#define HS_SIM_WARN_TRACE      0x1u /* speed left the +-2 km/h, +-1 s band (> 1 % of time) */
+#define HS_SIM_WARN_FULL_LOAD  0x2u /* the engine was at full load while behind the trace */
+#define HS_SIM_WARN_REV_LIMIT  0x4u /* the engine reached its rev limit */
+#define HS_SIM_WARN_CLUTCH     0x8u /* the clutch slipped at its torque capacity */
+
+typedef struct hs_sim_summary {
+    double duration_s;
+    double distance_m;
+    double fuel_kg;
+    double max_power_w;         /* largest P_U */
+    double max_power_t_s;       /* when it happened */
+    double positive_work_j;     /* integral of max(P_U, 0) */
+    double positive_time_s;     /* time with P_U > 0 */
+    double mean_positive_power_w; /* positive_work / positive_time */
+    double mean_bte;            /* positive_work / (LHV * fuel burnt while P_U > 0) */
+    double speed_rms_error_ms;
+    double speed_max_error_ms;
+    double within_tolerance_share; /* share of time inside the GTR 15 band (+-2 km/h, +-1 s) */
+    /* Energy closure, J: crank_work = road_load + driveline_loss + brake + alternator
+     * + kinetic_change (+ residual). */
+    double crank_work_j;        /* integral of engine brake torque * speed (signed) */
+    double road_load_work_j;    /* aero + rolling + slope, signed (slope may return energy) */
+    double driveline_loss_j;    /* gearbox + final drive + clutch slip */
+    double brake_work_j;        /* friction brakes */
+    double alternator_work_j;   /* mechanical input of the alternator */
+    double kinetic_change_j;    /* vehicle translation + wheels + gearbox + engine rotation */
+    double closure_residual_j;  /* crank - (the other five) */
+    unsigned warnings;          /* HS_SIM_WARN_* */
+    size_t steps;
+} hs_sim_summary;
+
+/* Simulate vehicle v over cycle c. v and c must pass hs_vehicle_check / hs_cycle_check
+ * (re-checked here); series may be NULL, else needs capacity >= hs_sim_output_points.
+ * HS_E_INVALID (with *d naming the option or member), HS_E_NOMEM (series too small),
+ * HS_E_LIMIT (too many steps). */
+hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
+                     hs_sim_series *series, hs_sim_summary *out, hs_diag *d);
+
+#endif
