@@ -90,7 +90,7 @@ san-check: .deps-ok
 
 run: .deps-ok
 	$(MAKE) all
-	$(BUILD)/hhosim break-even < tests/requests/break_even_paper.json | tools/be_table.sh
+	echo '{}' | $(BUILD)/hhosim break-even --table
 
 clean:
 	rm -rf build build-san build-clang

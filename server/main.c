@@ -8,13 +8,16 @@
 
 #include "api.h"
 #include "cli_io.h"
+#include "cli_table.h"
 #include "hs_version.h"
 #include "problem.h"
 
 static void usage(FILE *f)
 {
     fputs("usage: hhosim COMMAND [ARGS]\n"
-          "  break-even [FILE|-]   break-even BTE gain curves (paper eqs 3-15, Fig. 5)\n"
+          "  break-even [--table] [FILE|-]\n"
+          "                        break-even BTE gain curves (paper eqs 3-15, Fig. 5);\n"
+          "                        --table prints a text table instead of JSON\n"
           "  cycles                the built-in driving cycles with their statistics\n"
           "  cycle NAME            one cycle's t_s, v_kmh (and gear) arrays\n"
           "  version               print the version\n"
@@ -63,6 +66,32 @@ static int run_body_op(body_op op, int argc, char **argv)
     return finish(st, &out, &err);
 }
 
+/* break-even --table: the same answer, rendered as text. */
+static int run_table(int argc, char **argv)
+{
+    if (argc > 3) {
+        usage(stderr);
+        return 2;
+    }
+    buf in = BUF_INIT, out = BUF_INIT;
+    if (cli_read_input(argc == 3 ? argv[2] : NULL, &in) != 0) {
+        buf_free(&in);
+        return 2;
+    }
+    jr_ctx err;
+    jr_init(&err);
+    hs_status st = api_break_even(in.data ? in.data : "", in.len, &out, &err);
+    buf_free(&in);
+    if (st == HS_OK) {
+        buf table = BUF_INIT;
+        if (cli_table_break_even(out.data, out.len, &table) != 0)
+            st = HS_E_INTERNAL;
+        buf_free(&out);
+        out = table;
+    }
+    return finish(st, &out, &err);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -70,6 +99,8 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *cmd = argv[1];
+    if (strcmp(cmd, "break-even") == 0 && argc >= 3 && strcmp(argv[2], "--table") == 0)
+        return run_table(argc - 1, argv + 1);
     if (strcmp(cmd, "break-even") == 0)
         return run_body_op(api_break_even, argc, argv);
     if (strcmp(cmd, "cycles") == 0 && argc == 2) {

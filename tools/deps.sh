@@ -1,6 +1,6 @@
 #!/bin/sh
 # deps.sh - the Debian 12 packages hhosim needs, and their installation.
-# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench; default build test)
+# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench ci; default build test)
 #   install: apt-get install them (as root).
 #   ensure:  do nothing if all are present; otherwise install as root, or print the one
 #            apt-get line to run and fail.
@@ -14,6 +14,7 @@ for g in $groups; do
     build) pkgs="$pkgs gcc make pkg-config libjansson-dev libmicrohttpd-dev" ;;
     test) pkgs="$pkgs libcmocka-dev curl" ;;
     bench) pkgs="$pkgs wrk" ;;
+    ci) pkgs="$pkgs clang" ;;
     *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;
     esac
 done
