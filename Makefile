@@ -23,6 +23,8 @@ CORE_SRC   := $(wildcard core/*.c)
 CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/cycle_data.o
 SERVER_SRC := $(wildcard server/*.c)
 SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o)
+# the OpenAPI contract, embedded in the daemon for GET /openapi.yaml
+SERVER_OBJ += $(BUILD)/gen/openapi_yaml.o
 # everything of server/ but the program's entry point, for the tests to link against
 SERVER_LIB_OBJ := $(filter-out $(BUILD)/server/main.o,$(SERVER_OBJ))
 UNIT_SRC   := $(wildcard tests/unit/test_*.c)
@@ -39,6 +41,13 @@ $(BUILD)/gen/cycle_data.c: tools/gen_cycles.sh $(CYCLE_CSV)
 	sh tools/gen_cycles.sh data/cycles > $@.tmp && mv $@.tmp $@
 
 $(BUILD)/gen/cycle_data.o: $(BUILD)/gen/cycle_data.c
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/gen/openapi_yaml.c: tools/embed.sh api-spec/openapi.yaml
+	@mkdir -p $(@D)
+	sh tools/embed.sh hs_openapi_yaml api-spec/openapi.yaml > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/gen/openapi_yaml.o: $(BUILD)/gen/openapi_yaml.c
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/core/%.o: core/%.c

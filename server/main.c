@@ -10,6 +10,7 @@
 #include "cli_io.h"
 #include "cli_table.h"
 #include "hs_version.h"
+#include "http.h"
 #include "problem.h"
 
 static void usage(FILE *f)
@@ -20,6 +21,7 @@ static void usage(FILE *f)
           "                        --table prints a text table instead of JSON\n"
           "  cycles                the built-in driving cycles with their statistics\n"
           "  cycle NAME            one cycle's t_s, v_kmh (and gear) arrays\n"
+          "  serve [FLAGS]         the HTTP/JSON daemon (hhosim serve --help; docs/http.md)\n"
           "  version               print the version\n"
           "Requests are JSON, read from FILE or standard input; answers are JSON on stdout.\n",
           f);
@@ -113,6 +115,8 @@ int main(int argc, char **argv)
         jr_init(&err);
         return finish(api_cycle(argv[2], &out, &err), &out, &err);
     }
+    if (strcmp(cmd, "serve") == 0)
+        return http_serve_main(argc, argv);
     if (strcmp(cmd, "version") == 0 || strcmp(cmd, "--version") == 0) {
         puts(HS_VERSION);
         return 0;

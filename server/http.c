@@ -1,0 +1,167 @@
+/*
+ * http.c - `hhosim serve`: start libmicrohttpd, wait for SIGTERM/SIGINT, drain, stop.
+ *
+ * Threading: one thread per connection (MHD_USE_THREAD_PER_CONNECTION). A simulation runs
+ * in its connection's thread and blocks nobody else; with a small polling pool instead, a
+ * health check that lands on a pool thread busy with a simulation waits for it (docs/http.md
+ * has the measured figures). The number of computations running at once is bounded by
+ * http_gate, not by the thread count, so a burst cannot oversubscribe the cores.
+ */
+#include "http.h"
+
+#include <arpa/inet.h>
+#include <microhttpd.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "http_conn.h"
+#include "http_server.h"
+
+/* Per-connection memory of the library (request line, headers, I/O buffers). The default
+ * (32 KiB) is kept in spirit but set explicitly: bodies go to our own buffer, bounded by
+ * --max-body, so this bounds only what the library itself holds. */
+#define HTTP_CONN_MEMORY ((size_t)64 * 1024)
+/* Stack of each connection thread: the handlers' frames are small (the largest is a
+ * jr_ctx, ~8 KiB) and JSON depth is bounded, so 1 MiB leaves room even for ASan. */
+#define HTTP_THREAD_STACK ((size_t)1024 * 1024)
+/* Longest wait for requests in flight at shutdown, seconds. */
+#define HTTP_DRAIN_S 30
+
+static void mhd_log(void *cls, const char *fmt, va_list ap)
+{
+    (void)cls;
+    char msg[512];
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    size_t n = strlen(msg);
+    while (n && msg[n - 1] == '\n')
+        msg[--n] = '\0';
+    fprintf(stderr, "hhosim: libmicrohttpd: %s\n", msg);
+}
+
+static struct MHD_Daemon *start(http_server *s)
+{
+    const http_opts *o = &s->opts;
+    unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ITC | MHD_USE_ERROR_LOG;
+    struct MHD_OptionItem ops[16];
+    size_t n = 0;
+#define OPT(opt, val, ptr) (ops[n++] = (struct MHD_OptionItem){(opt), (intptr_t)(val), (ptr)})
+    OPT(MHD_OPTION_EXTERNAL_LOGGER, mhd_log, NULL);   /* first, or early messages escape it */
+    if (o->mode == HTTP_MODE_PER_CONNECTION) {
+        flags |= MHD_USE_THREAD_PER_CONNECTION | MHD_USE_POLL;
+        OPT(MHD_OPTION_THREAD_STACK_SIZE, HTTP_THREAD_STACK, NULL);
+    } else {
+        flags |= MHD_USE_EPOLL;
+        OPT(MHD_OPTION_THREAD_POOL_SIZE, o->threads, NULL);
+    }
+    if (o->addr.ss_family == AF_INET6)
+        flags |= MHD_USE_IPv6;
+    OPT(MHD_OPTION_SOCK_ADDR, 0, (void *)&o->addr);
+    OPT(MHD_OPTION_CONNECTION_LIMIT, o->max_connections, NULL);
+    OPT(MHD_OPTION_CONNECTION_TIMEOUT, o->timeout_s, NULL);
+    OPT(MHD_OPTION_CONNECTION_MEMORY_LIMIT, HTTP_CONN_MEMORY, NULL);
+    OPT(MHD_OPTION_LISTEN_BACKLOG_SIZE, 511, NULL);
+    OPT(MHD_OPTION_NOTIFY_COMPLETED, http_conn_completed, s);
+    OPT(MHD_OPTION_END, 0, NULL);
+#undef OPT
+    return MHD_start_daemon(flags, 0, NULL, NULL, http_conn_access, s, MHD_OPTION_ARRAY, ops,
+                            MHD_OPTION_END);
+}
+
+/* Print the address actually bound (port 0 picks a free one), for people and for CI. */
+static int print_address(struct MHD_Daemon *d)
+{
+    const union MHD_DaemonInfo *info = MHD_get_daemon_info(d, MHD_DAEMON_INFO_LISTEN_FD);
+    struct sockaddr_storage ss;
+    socklen_t len = sizeof ss;
+    if (!info || getsockname(info->listen_fd, (struct sockaddr *)&ss, &len) != 0)
+        return -1;
+    char host[INET6_ADDRSTRLEN];
+    unsigned port;
+    if (ss.ss_family == AF_INET6) {
+        struct sockaddr_in6 *a = (struct sockaddr_in6 *)&ss;
+        inet_ntop(AF_INET6, &a->sin6_addr, host, sizeof host);
+        port = ntohs(a->sin6_port);
+        printf("listening on http://[%s]:%u\n", host, port);
+    } else {
+        struct sockaddr_in *a = (struct sockaddr_in *)&ss;
+        inet_ntop(AF_INET, &a->sin_addr, host, sizeof host);
+        port = ntohs(a->sin_port);
+        printf("listening on http://%s:%u\n", host, port);
+    }
+    return fflush(stdout) == 0 ? 0 : -1;
+}
+
+/* Shutdown: not ready, stop accepting, wait for the requests in flight. A second signal
+ * cuts the wait short. Returns 0 when every request finished. */
+static int drain(http_server *s, struct MHD_Daemon *d, const sigset_t *set)
+{
+    atomic_store(&s->draining, true);
+    MHD_socket fd = MHD_quiesce_daemon(d);
+    if (fd != MHD_INVALID_SOCKET)
+        close(fd);
+    struct timespec tick = {0, 5 * 1000 * 1000};
+    for (int i = 0; i < HTTP_DRAIN_S * 200; i++) {
+        long long left = http_metrics_in_flight(&s->metrics);
+        if (left <= 0)
+            return 0;
+        if (sigtimedwait(set, NULL, &tick) > 0) {
+            fprintf(stderr, "hhosim: second signal: stopping with %lld requests in flight\n",
+                    left);
+            return 1;
+        }
+    }
+    fprintf(stderr, "hhosim: drain timed out after %d s\n", HTTP_DRAIN_S);
+    return 1;
+}
+
+int http_serve_main(int argc, char **argv)
+{
+    static http_server srv;   /* one daemon per process; large (counters), so not on the stack */
+    http_server *s = &srv;
+    http_opts_defaults(&s->opts);
+    if (http_opts_parse(&s->opts, argc, argv, 2) != 0)
+        return 2;
+
+    /* Block the shutdown signals before any thread exists, so every thread inherits the
+     * mask and only sigwait below receives them. */
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGINT);
+    pthread_sigmask(SIG_BLOCK, &set, NULL);
+    signal(SIGPIPE, SIG_IGN);   /* a client that hangs up must not kill the daemon */
+
+    http_metrics_init(&s->metrics);
+    atomic_init(&s->draining, false);
+    if (http_gate_init(&s->gate, s->opts.threads, s->opts.queue, HTTP_GATE_WAIT_MS) != 0) {
+        fprintf(stderr, "hhosim: cannot create the simulation gate\n");
+        return 1;
+    }
+    struct MHD_Daemon *d = start(s);
+    if (!d) {
+        fprintf(stderr, "hhosim: cannot listen (address in use or not available?)\n");
+        http_gate_destroy(&s->gate);
+        return 1;
+    }
+    if (print_address(d) != 0) {
+        MHD_stop_daemon(d);
+        http_gate_destroy(&s->gate);
+        return 1;
+    }
+    int sig = 0;
+    while (sigwait(&set, &sig) != 0) {
+    }
+    fprintf(stderr, "hhosim: %s: draining %lld requests in flight\n",
+            sig == SIGTERM ? "SIGTERM" : "SIGINT", http_metrics_in_flight(&s->metrics));
+    int rc = drain(s, d, &set);
+    MHD_stop_daemon(d);
+    http_gate_destroy(&s->gate);
+    fprintf(stderr, "hhosim: stopped\n");
+    return rc;
+}

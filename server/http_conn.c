@@ -1,0 +1,217 @@
+/* http_conn.c - one request's life inside libmicrohttpd (see http_conn.h). */
+#include "http_conn.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "http_accept.h"
+#include "http_handlers.h"
+#include "http_log.h"
+#include "http_respond.h"
+#include "problem.h"
+
+/* The state of one request, from its first callback to its completion notice. */
+typedef struct http_req {
+    uint64_t t0_ns;
+    const http_route *route;   /* NULL: unknown path */
+    const char *param;         /* into the library's copy of the URL, valid until completion */
+    int reject;                /* problem code answered at the final call, 0 = none */
+    int offer;                 /* negotiated representation */
+    bool options;              /* OPTIONS: Allow (+ CORS preflight) */
+    bool keep_body;            /* a JSON body route: collect the upload */
+    bool answered;             /* a response is queued */
+    buf body;                  /* the request body, owned */
+    int status;                /* answered status, 0 until then */
+    size_t bytes;              /* answered body length */
+    char method[16];
+    char path[256];
+    char detail[192];          /* detail of a rejection */
+} http_req;
+
+static void reject(http_req *q, int code, const char *fmt, const char *arg)
+{
+    q->reject = code;
+    snprintf(q->detail, sizeof q->detail, fmt, arg);
+}
+
+/* A body route's framing and type; returns true when the answer must go out at once (a
+ * body we will not read: the library then closes the connection after it). */
+static bool check_body(http_server *s, struct MHD_Connection *conn, http_req *q)
+{
+    const char *te = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_TRANSFER_ENCODING);
+    const char *cl = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_CONTENT_LENGTH);
+    if (te && !cl) {
+        reject(q, API_LENGTH_REQUIRED, "%s: send the body with a Content-Length header",
+               q->method);
+        return true;
+    }
+    if (!cl) {
+        reject(q, API_LENGTH_REQUIRED, "%s: send the body with a Content-Length header",
+               q->method);
+        return false;   /* no body follows: answer at the final call, keep the connection */
+    }
+    errno = 0;
+    char *end;
+    unsigned long long n = strtoull(cl, &end, 10);
+    if (errno || *end || n > s->opts.max_body) {
+        char lim[32];
+        snprintf(lim, sizeof lim, "%zu", s->opts.max_body);
+        reject(q, API_TOO_LARGE, "the body exceeds the limit of %s bytes (--max-body)", lim);
+        return true;
+    }
+    const char *ct = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_CONTENT_TYPE);
+    size_t tl = ct ? strcspn(ct, "; \t") : 0;
+    if (!ct || tl != 16 || strncasecmp(ct, "application/json", 16) != 0) {
+        reject(q, API_MEDIA_TYPE, "Content-Type must be application/json, not '%.64s'",
+               ct ? ct : "(none)");
+        return false;
+    }
+    q->keep_body = true;
+    return false;
+}
+
+/* Everything decided from the request line and headers. Returns true to answer now. */
+static bool classify(http_server *s, struct MHD_Connection *conn, http_req *q,
+                     const char *url, const char *method)
+{
+    q->route = http_route_find(url, &q->param);
+    const http_route *r = q->route;
+    if (!r) {
+        reject(q, API_UNKNOWN_PATH, "no endpoint at %.128s (see /openapi.yaml)", url);
+        return false;
+    }
+    if (strcmp(method, "OPTIONS") == 0) {
+        q->options = true;
+        return false;
+    }
+    bool get = strcmp(r->method, "GET") == 0;
+    if (strcmp(method, r->method) != 0 && !(get && strcmp(method, "HEAD") == 0)) {
+        reject(q, API_METHOD, "%.16s is not allowed here", method);
+        return false;
+    }
+    if (r->flags & HTTP_R_BODY) {
+        if (check_body(s, conn, q))
+            return true;
+        if (q->reject)
+            return false;
+    }
+    const char *accept = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                     MHD_HTTP_HEADER_ACCEPT);
+    q->offer = http_accept_pick(accept, r->offers, HTTP_MAX_OFFERS);
+    /* ?format= chooses the representation explicitly and overrides Accept */
+    if (q->offer < 0 && !MHD_lookup_connection_value(conn, MHD_GET_ARGUMENT_KIND, "format"))
+        reject(q, API_NOT_ACCEPTABLE, "this endpoint answers %s", r->offers[0]);
+    if (q->offer < 0)
+        q->offer = 0;
+    return false;
+}
+
+/* Run the route's handler, through the gate when it computes. */
+static void run(http_server *s, struct MHD_Connection *conn, http_req *q, http_reply *rep)
+{
+    const http_route *r = q->route;
+    http_call call = {s, conn, q->param, q->body.data ? q->body.data : "", q->body.len,
+                      q->offer};
+    if (!(r->flags & HTTP_R_COMPUTE)) {
+        r->handler(&call, rep);
+        return;
+    }
+    if (!http_gate_enter(&s->gate)) {
+        http_reply_problem(rep, API_OVERLOADED, NULL,
+                           "every simulation slot is busy and the queue is full");
+        return;
+    }
+    r->handler(&call, rep);
+    http_gate_leave(&s->gate);
+    if (rep->status == 200)
+        http_metrics_simulation(&s->metrics, http_route_index(r));
+}
+
+static enum MHD_Result answer(http_server *s, struct MHD_Connection *conn, http_req *q)
+{
+    http_reply rep = {0, BUF_INIT, NULL, 0, NULL, NULL};
+    http_extra extra = {NULL, false};
+    if (q->route)
+        extra.allow = http_route_allow(q->route);
+    if (q->reject) {
+        http_reply_problem(&rep, q->reject, NULL, q->detail);
+        if (q->reject != API_METHOD)
+            extra.allow = NULL;
+    } else if (q->options) {
+        rep.status = 204;
+        extra.preflight = true;
+    } else {
+        extra.allow = NULL;
+        run(s, conn, q, &rep);
+    }
+    q->answered = true;
+    q->status = rep.status;
+    enum MHD_Result ok = http_respond(conn, s, &rep, &extra, &q->bytes);
+    buf_free(&rep.body);
+    buf_free(&q->body);   /* not needed any more; the completion notice may come much later */
+    return ok;
+}
+
+enum MHD_Result http_conn_access(void *cls, struct MHD_Connection *conn, const char *url,
+                                 const char *method, const char *version,
+                                 const char *upload_data, size_t *upload_data_size,
+                                 void **req_cls)
+{
+    (void)version;
+    http_server *s = cls;
+    http_req *q = *req_cls;
+    if (!q) {   /* first call: headers are in, the body (if any) is not */
+        q = calloc(1, sizeof *q);
+        if (!q)
+            return MHD_NO;
+        q->t0_ns = http_now_ns();
+        snprintf(q->method, sizeof q->method, "%s", method);
+        snprintf(q->path, sizeof q->path, "%s", url);
+        *req_cls = q;
+        http_metrics_begin(&s->metrics);
+        if (classify(s, conn, q, url, method))
+            return answer(s, conn, q);
+        return MHD_YES;
+    }
+    if (*upload_data_size) {
+        size_t n = *upload_data_size;
+        *upload_data_size = 0;
+        if (q->answered || !q->keep_body)
+            return MHD_YES;   /* discarded, so that keep-alive survives a rejected request */
+        if (q->body.len + n > s->opts.max_body) {
+            /* Content-Length was checked, so only a lying client gets here */
+            q->keep_body = false;
+            buf_free(&q->body);
+            reject(q, API_TOO_LARGE, "the body exceeds the limit (%s)", "--max-body");
+            return MHD_YES;
+        }
+        buf_append(&q->body, upload_data, n);
+        return MHD_YES;
+    }
+    if (q->answered)
+        return MHD_YES;
+    return answer(s, conn, q);   /* final call: the whole request is in */
+}
+
+void http_conn_completed(void *cls, struct MHD_Connection *conn, void **req_cls,
+                         enum MHD_RequestTerminationCode toe)
+{
+    (void)conn;
+    (void)toe;
+    http_server *s = cls;
+    http_req *q = *req_cls;
+    if (!q)
+        return;
+    uint64_t usec = (http_now_ns() - q->t0_ns) / 1000u;
+    http_log_request(q->method, q->path, q->status, q->bytes, usec);
+    http_metrics_end(&s->metrics, http_route_index(q->route), q->status, usec);
+    buf_free(&q->body);
+    free(q);
+    *req_cls = NULL;
+}

@@ -1,0 +1,132 @@
+/* http_opts.c - parsing the flags of `hhosim serve`. */
+#include "http_opts.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+const char http_opts_usage[] =
+    "usage: hhosim serve [--listen ADDR:PORT] [--threads N] [--max-body BYTES]\n"
+    "                    [--cors-origin ORIGIN] [--queue N] [--max-connections N]\n"
+    "                    [--timeout SECONDS] [--mode per-connection|pool]\n";
+
+void http_opts_defaults(http_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    (void)http_opts_parse_listen(o, "127.0.0.1:8080");
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    o->threads = n > 0 ? (unsigned)n : 1;
+    o->queue = 256;
+    o->max_body = 1u << 20;
+    o->max_connections = 512;
+    o->timeout_s = 15;
+    o->cors_origin = NULL;
+    o->mode = HTTP_MODE_PER_CONNECTION;
+}
+
+int http_opts_parse_listen(http_opts *o, const char *s)
+{
+    char host[64];
+    const char *colon = strrchr(s, ':');
+    if (!colon || colon == s)
+        return -1;
+    const char *h = s;
+    size_t hl = (size_t)(colon - s);
+    if (h[0] == '[') {   /* [::1]:8080 */
+        if (hl < 2 || h[hl - 1] != ']')
+            return -1;
+        h++;
+        hl -= 2;
+    }
+    if (hl == 0 || hl >= sizeof host)
+        return -1;
+    memcpy(host, h, hl);
+    host[hl] = '\0';
+    char *end;
+    errno = 0;
+    long port = strtol(colon + 1, &end, 10);
+    if (errno || *end || end == colon + 1 || port < 0 || port > 65535)
+        return -1;
+    memset(&o->addr, 0, sizeof o->addr);
+    struct sockaddr_in *a4 = (struct sockaddr_in *)&o->addr;
+    struct sockaddr_in6 *a6 = (struct sockaddr_in6 *)&o->addr;
+    if (inet_pton(AF_INET, host, &a4->sin_addr) == 1) {
+        a4->sin_family = AF_INET;
+        a4->sin_port = htons((unsigned short)port);
+        o->addr_len = sizeof *a4;
+        return 0;
+    }
+    if (inet_pton(AF_INET6, host, &a6->sin6_addr) == 1) {
+        a6->sin6_family = AF_INET6;
+        a6->sin6_port = htons((unsigned short)port);
+        o->addr_len = sizeof *a6;
+        return 0;
+    }
+    return -1;
+}
+
+/* A whole decimal number in [lo, hi]. */
+static int parse_count(const char *s, unsigned long long lo, unsigned long long hi,
+                       unsigned long long *out)
+{
+    char *end;
+    errno = 0;
+    if (*s == '-' || *s == '+')
+        return -1;
+    unsigned long long v = strtoull(s, &end, 10);
+    if (errno || *end || end == s || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+int http_opts_parse(http_opts *o, int argc, char **argv, int first)
+{
+    for (int i = first; i < argc; i++) {
+        const char *f = argv[i];
+        if (strcmp(f, "--help") == 0) {
+            fputs(http_opts_usage, stdout);
+            exit(0);
+        }
+        if (i + 1 >= argc) {
+            fprintf(stderr, "serve: %s: missing value\n%s", f, http_opts_usage);
+            return -1;
+        }
+        const char *v = argv[++i];
+        unsigned long long n = 0;
+        int bad = 0;
+        if (strcmp(f, "--listen") == 0)
+            bad = http_opts_parse_listen(o, v);
+        else if (strcmp(f, "--threads") == 0)
+            bad = parse_count(v, 1, 1024, &n), o->threads = (unsigned)n;
+        else if (strcmp(f, "--queue") == 0)
+            bad = parse_count(v, 0, 100000, &n), o->queue = (unsigned)n;
+        else if (strcmp(f, "--max-body") == 0)
+            bad = parse_count(v, 1, 1ull << 30, &n), o->max_body = (size_t)n;
+        else if (strcmp(f, "--max-connections") == 0)
+            bad = parse_count(v, 1, 100000, &n), o->max_connections = (unsigned)n;
+        else if (strcmp(f, "--timeout") == 0)
+            bad = parse_count(v, 1, 3600, &n), o->timeout_s = (unsigned)n;
+        else if (strcmp(f, "--cors-origin") == 0)
+            bad = (*v == '\0' || strpbrk(v, "\r\n") != NULL) ? -1 : (o->cors_origin = v, 0);
+        else if (strcmp(f, "--mode") == 0) {
+            if (strcmp(v, "per-connection") == 0)
+                o->mode = HTTP_MODE_PER_CONNECTION;
+            else if (strcmp(v, "pool") == 0)
+                o->mode = HTTP_MODE_POOL;
+            else
+                bad = -1;
+        } else {
+            fprintf(stderr, "serve: unknown flag %s\n%s", f, http_opts_usage);
+            return -1;
+        }
+        if (bad) {
+            fprintf(stderr, "serve: %s: invalid value '%s'\n", f, v);
+            return -1;
+        }
+    }
+    return 0;
+}

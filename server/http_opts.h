@@ -1,0 +1,40 @@
+/*
+ * http_opts.h - the flags of `hhosim serve`, parsed into one struct before the daemon starts.
+ */
+#ifndef HS_HTTP_OPTS_H
+#define HS_HTTP_OPTS_H
+
+#include <netinet/in.h>
+#include <stddef.h>
+#include <sys/socket.h>
+
+/* How connections are served: one thread per connection (the default: a long simulation
+ * occupies only its own thread), or a fixed pool of polling threads (kept for measuring the
+ * difference; blocking handlers then queue behind each other). */
+typedef enum http_mode { HTTP_MODE_PER_CONNECTION, HTTP_MODE_POOL } http_mode;
+
+typedef struct http_opts {
+    struct sockaddr_storage addr;   /* --listen, IPv4 or IPv6 */
+    socklen_t addr_len;
+    unsigned threads;               /* --threads: simulations at once (default: cores) */
+    unsigned queue;                 /* --queue: simulations waiting for a slot, then 503 */
+    size_t max_body;                /* --max-body, bytes */
+    unsigned max_connections;       /* --max-connections */
+    unsigned timeout_s;             /* --timeout: idle connection timeout */
+    const char *cors_origin;        /* --cors-origin, or NULL (borrowed from argv) */
+    http_mode mode;                 /* --mode per-connection|pool */
+} http_opts;
+
+/* Defaults of every flag: 127.0.0.1:8080, one simulation slot per core, 1 MiB bodies. */
+void http_opts_defaults(http_opts *o);
+
+/* Parse argv[first..argc) over the defaults. Returns 0, or -1 after printing why on stderr. */
+int http_opts_parse(http_opts *o, int argc, char **argv, int first);
+
+/* Parse "ADDR:PORT" or "[IPv6]:PORT" into o->addr; returns 0 or -1. */
+int http_opts_parse_listen(http_opts *o, const char *s);
+
+/* The usage lines of `hhosim serve`, for the command's help. */
+extern const char http_opts_usage[];
+
+#endif
