@@ -49,6 +49,28 @@ void jw_array_end(jw *w) { jw_close(w, ']'); }
 
 static const double pow10_tab[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
                                    1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17};
+/* 10^k for k = -6..16, indexed k + 6: the decade bounds of the fixed-point range. */
+static const double decade_tab[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1,
+                                    1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
+                                    1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16};
+/* "00".."99": the digit pairs. */
+static const char pairs[] = "000102030405060708091011121314151617181920212223242526272829"
+                            "303132333435363738394041424344454647484950515253545556575859"
+                            "606162636465666768697071727374757677787980818283848586878889"
+                            "90919293949596979899";
+
+/* floor(log10(ax)) for ax in [1e-6, 1e15), without calling log10: the binary exponent gives
+ * it to within one (1233/4096 ~ log10 2), one comparison settles it. */
+static int decade_of(double ax)
+{
+    uint64_t bits;
+    memcpy(&bits, &ax, sizeof bits);
+    int b2 = (int)(bits >> 52) - 1023;
+    int e = b2 >= 0 ? (b2 * 1233) >> 12 : -(((-b2) * 1233 + 4095) >> 12);
+    if (ax >= decade_tab[e + 1 + 6])
+        e++;
+    return e;
+}
 
 size_t jw_format_double(char *dst, double x)
 {
@@ -66,40 +88,48 @@ size_t jw_format_double(char *dst, double x)
         return (size_t)n;
     }
     /* Fixed-point path: scale to an integer of JW_DIGITS digits and print it with a decimal
-     * point; one multiplication, so the rounding error is far below the last digit kept. */
-    int e = (int)floor(log10(ax));
-    int dec = JW_DIGITS - 1 - e;
+     * point; one multiplication, so the rounding error is far below the last digit kept.
+     * No log10 and two digits per division: this runs for every number of an answer. */
+    int dec = JW_DIGITS - 1 - decade_of(ax);
     if (dec < 0)
         dec = 0;
     uint64_t m = (uint64_t)llround(ax * pow10_tab[dec]);
-    char digits[24];
-    int nd = 0;
-    do {
-        digits[nd++] = (char)('0' + m % 10);
+    while (dec > 0 && m % 10 == 0) {   /* trailing zeros of the fraction */
         m /= 10;
-    } while (m);
-    /* strip trailing zeros of the fractional part */
-    int lead = 0;
-    while (dec > 0 && lead < nd && digits[lead] == '0') {
-        lead++;
         dec--;
     }
+    char digits[24];
+    char *d = digits + sizeof digits;
+    while (m >= 100) {   /* two digits per division */
+        unsigned r = (unsigned)(m % 100);
+        m /= 100;
+        d -= 2;
+        memcpy(d, pairs + 2 * r, 2);
+    }
+    if (m >= 10) {
+        d -= 2;
+        memcpy(d, pairs + 2 * m, 2);
+    } else {
+        *--d = (char)('0' + m);
+    }
+    int nd = (int)(digits + sizeof digits - d);
     char *p = dst;
     if (x < 0)
         *p++ = '-';
-    int int_digits = nd - lead - dec;   /* digits before the point */
-    if (int_digits <= 0) {
+    if (nd <= dec) {
         *p++ = '0';
         *p++ = '.';
-        for (int i = 0; i < -int_digits; i++)
-            *p++ = '0';
-        for (int i = nd - 1; i >= lead; i--)
-            *p++ = digits[i];
+        memset(p, '0', (size_t)(dec - nd));
+        p += dec - nd;
+        memcpy(p, d, (size_t)nd);
+        p += nd;
     } else {
-        for (int i = nd - 1; i >= lead; i--) {
-            *p++ = digits[i];
-            if (i - lead == dec && dec > 0)
-                *p++ = '.';
+        memcpy(p, d, (size_t)(nd - dec));
+        p += nd - dec;
+        if (dec > 0) {
+            *p++ = '.';
+            memcpy(p, d + nd - dec, (size_t)dec);
+            p += dec;
         }
     }
     *p = '\0';
