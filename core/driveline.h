@@ -1,0 +1,53 @@
+/*
+ * driveline.h - road load (aero, rolling, slope) and the gearbox + final drive with losses,
+ * the pieces of paper eq 2 reduced to the crankshaft by the simulation.
+ *
+ * Gearbox loss model: T_out / G = T_in - (1 - eta) |T_in| - (drag0 + drag1 omega_in),
+ * eta = gearbox_eff * final_drive_eff, G = gear ratio x final drive ratio. The |T_in| form
+ * keeps the loss positive in overrun as well as in traction (CO2MPAS's manual-gearbox
+ * constants for the drag, MP section 3).
+ */
+#ifndef HS_DRIVELINE_H
+#define HS_DRIVELINE_H
+
+#include <math.h>
+
+#include "vehicle.h"
+
+/* Standard gravity, m/s^2 (CGPM 1901). */
+#define HS_G0 9.80665
+/* Below this speed (m/s) rolling resistance ramps linearly to 0, so that a stopped car
+ * feels no rolling force and the force has no jump at v = 0. */
+#define HS_V_ROLL_EPS 0.1
+
+/* Road-load force (N) at speed v_ms on grade (rise/run): aero + rolling + slope. */
+static inline double hs_road_load(const hs_vehicle *v, double v_ms, double grade)
+{
+    double cos_t = 1.0, sin_t = 0.0;
+    if (grade != 0.0) {
+        double k = 1.0 / sqrt(1.0 + grade * grade);
+        cos_t = k;
+        sin_t = grade * k;
+    }
+    double mg = v->mass_kg * HS_G0;
+    double roll = mg * cos_t * (v->rolling_coeff + v->rolling_coeff_v_s_m * v_ms);
+    if (v_ms < HS_V_ROLL_EPS)
+        roll *= v_ms / HS_V_ROLL_EPS;
+    return 0.5 * v->air_density_kg_m3 * v->cd * v->frontal_area_m2 * v_ms * v_ms + roll +
+           mg * sin_t;
+}
+
+/* Gearbox output torque over G (N m, i.e. referred to the input) for input torque t_in. */
+static inline double hs_gearbox_out(double eta, double drag, double t_in)
+{
+    return (t_in >= 0.0 ? eta : 2.0 - eta) * t_in - drag;
+}
+
+/* Inverse: the input torque giving output-over-G y. */
+static inline double hs_gearbox_in(double eta, double drag, double y)
+{
+    double x = y + drag;
+    return x >= 0.0 ? x / eta : x / (2.0 - eta);
+}
+
+#endif

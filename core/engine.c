@@ -1,0 +1,21 @@
+/* engine.c - constants of the Willans engine (see engine.h). */
+#include "engine.h"
+
+void hs_engine_prep(const hs_vehicle *v, hs_engine *e)
+{
+    const double pi = 3.14159265358979323846;
+    e->vd_4pi = v->displacement_m3 / (4.0 * pi);
+    e->cm_per_w = v->stroke_m / pi;
+    e->e00 = v->willans_e00;
+    e->e01 = v->willans_e01;
+    e->e02 = v->willans_e02;
+    e->e10 = v->willans_e10;
+    e->e11 = v->willans_e11;
+    e->pl0 = v->p_loss0_pa;
+    e->pl1 = v->p_loss1_pa_s_m;
+    e->pl2 = v->p_loss2_pa_s2_m2;
+    e->lhv = v->fuel_lhv_j_kg;
+    e->pma_smoke_k = v->lambda_min > 0.0 ? v->eta_vol * v->fuel_lhv_j_kg /
+                                               (v->r_air_j_kgk * v->lambda_min * v->afr_stoich)
+                                         : 0.0;
+}

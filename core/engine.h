@@ -1,0 +1,97 @@
+/*
+ * engine.h - the Willans-line engine (paper eq 1) in SI, with its quadratic inverse for the
+ * fuel flow, the motoring (fuel cut-off) torque and the smoke and full-load limits.
+ *
+ *   p_ma = 4 pi mdot_f LHV / (omega V_d)        fuel mean available pressure, Pa
+ *   c_m  = S omega / pi                         mean piston speed, m/s
+ *   mep  = (e0 - e1 p_ma) p_ma - p_loss - p_pump
+ *   T    = mep V_d / (4 pi)                     brake torque, four-stroke
+ *
+ * The per-step functions are static inline because they run in the simulation's inner
+ * loop; hs_engine_prep() folds the vehicle's parameters into the constants they need.
+ */
+#ifndef HS_ENGINE_H
+#define HS_ENGINE_H
+
+#include <math.h>
+
+#include "vehicle.h"
+
+typedef struct hs_engine {
+    double vd_4pi;        /* V_d / (4 pi), m^3: torque per mep */
+    double cm_per_w;      /* S / pi, m: mean piston speed per rad/s */
+    double e00, e01, e02, e10, e11;
+    double pl0, pl1, pl2;
+    double lhv;           /* J/kg */
+    double pma_smoke_k;   /* p_ma at the smoke limit per (p_im / T_im), K: eta_v LHV /
+                             (R lambda_min AFR); 0 = no smoke limit */
+} hs_engine;
+
+/* Fold v's engine parameters into *e. */
+void hs_engine_prep(const hs_vehicle *v, hs_engine *e);
+
+/* Friction + auxiliaries mep p_loss (Pa) at engine speed w (rad/s). */
+static inline double hs_engine_ploss(const hs_engine *e, double w)
+{
+    double cm = e->cm_per_w * w;
+    return e->pl0 + (e->pl1 + e->pl2 * cm) * cm;
+}
+
+/* Eq 1: brake mep (Pa) from fuel mep pma (Pa), speed w (rad/s), pumping mep p_pump (Pa). */
+static inline double hs_engine_mep(const hs_engine *e, double w, double pma, double p_pump)
+{
+    double cm = e->cm_per_w * w;
+    double e0 = e->e00 + (e->e01 + e->e02 * cm) * cm;
+    double e1 = e->e10 + e->e11 * cm;
+    return (e0 - e1 * pma) * pma - hs_engine_ploss(e, w) - p_pump;
+}
+
+/* Inverse of eq 1: the smaller root of e1 pma^2 - e0 pma + (mep + p_loss + p_pump) = 0,
+ * written 2q / (e0 + sqrt(e0^2 - 4 e1 q)) so that e1 = 0 needs no special case. Returns 0
+ * when q <= 0 (no fuel needed: overrun) and the parabola's vertex e0/(2 e1) when mep lies
+ * above the engine's reach. */
+static inline double hs_engine_pma(const hs_engine *e, double w, double mep, double p_pump)
+{
+    double cm = e->cm_per_w * w;
+    double q = mep + hs_engine_ploss(e, w) + p_pump;
+    if (q <= 0.0)
+        return 0.0;
+    double e0 = e->e00 + (e->e01 + e->e02 * cm) * cm;
+    double e1 = e->e10 + e->e11 * cm;
+    double disc = e0 * e0 - 4.0 * e1 * q;
+    if (disc < 0.0)
+        return e0 / (2.0 * e1);
+    return 2.0 * q / (e0 + sqrt(disc));
+}
+
+/* Fuel mass flow (kg/s) for brake torque t (N m) at speed w (rad/s), pumping mep p_pump. */
+static inline double hs_engine_fuel(const hs_engine *e, double w, double t, double p_pump)
+{
+    double pma = hs_engine_pma(e, w, t / e->vd_4pi, p_pump);
+    return pma * w * e->vd_4pi / e->lhv;
+}
+
+/* Brake torque (N m) with the fuel cut off: friction and pumping only (negative). */
+static inline double hs_engine_motoring(const hs_engine *e, double w, double p_pump)
+{
+    return -(hs_engine_ploss(e, w) + p_pump) * e->vd_4pi;
+}
+
+/* Smoke-limited torque (N m): the most fuel the trapped air burns at lambda_min. The
+ * trapped air per cycle is eta_v p_im V_d / (R T_im), so p_ma,max does not depend on
+ * speed. +INFINITY when the limit is off. */
+static inline double hs_engine_smoke(const hs_engine *e, double w, double p_im, double t_im,
+                                     double p_pump)
+{
+    if (e->pma_smoke_k <= 0.0)
+        return INFINITY;
+    double pma = e->pma_smoke_k * p_im / t_im;
+    double cm = e->cm_per_w * w;
+    double e0 = e->e00 + (e->e01 + e->e02 * cm) * cm;
+    double e1 = e->e10 + e->e11 * cm;
+    if (e1 > 0.0 && pma > e0 / (2.0 * e1))
+        pma = e0 / (2.0 * e1);
+    return hs_engine_mep(e, w, pma, p_pump) * e->vd_4pi;
+}
+
+#endif

@@ -1,0 +1,547 @@
+/*
+ * sim.c - the forward time loop (see sim.h and docs/model.md).
+ *
+ * State: vehicle speed v, engine speed w, clutch mode (open / slipping / locked), engaged
+ * gear, driver and idle-governor integrators, and the gas-path states p_c (boost source),
+ * p_im, T_im, p_em, T_em. Each step:
+ *   1. gear: explicit option array, else the cycle's, else the engine-speed rule;
+ *   2. clutch: open while the gear is 0 or a change is being made, slip at launch, locked
+ *      otherwise (momentum-conserving lock-up, its energy loss booked to the clutch);
+ *   3. driver: demanded acceleration; the inverse driveline gives the engine torque (or
+ *      clutch torque) it needs, clipped to [motoring, min(full load, smoke)], brakes for
+ *      the rest;
+ *   4. forward step of vehicle and engine with those torques (explicit in the forces,
+ *      exact in the energies: every work term is force x mid-step speed x dt, so the
+ *      energy closure holds to rounding);
+ *   5. gas path with the engine's flow and fuel (implicit steps, manifold.h).
+ * Pumping mep p_em - p_im lags the engine by one step (explicit coupling: the manifolds
+ * move in ~0.1 s, the step is 0.1 s at most 0.25 s, and the loop is contractive).
+ */
+#include "sim.h"
+
+#include <math.h>
+
+#include "driveline.h"
+#include "driver.h"
+#include "engine.h"
+#include "gear_rule.h"
+#include "manifold.h"
+
+enum { CL_OPEN = 0, CL_SLIP = 1, CL_LOCK = 2 };
+
+/* Lower bound of engine speed (rad/s) in the alternator torque P/(eta w): a stalled
+ * engine drives nothing; the governor keeps w near idle anyway. */
+#define W_ALT_MIN 10.0
+/* Locked clutch opens below this share of idle speed (stall protection). */
+#define STALL_SHARE 0.9
+/* How far ahead (s) an open-clutch phase looks for the next gear to rev-match. */
+#define SYNC_LOOKAHEAD_S 3.0
+/* Share of the time outside the band that raises HS_SIM_WARN_TRACE. */
+#define TRACE_WARN_SHARE 0.01
+/* GTR 15 speed tolerance band: +-2 km/h, +-1 s. */
+#define BAND_V_MS (2.0 / HS_KMH_PER_MS)
+#define BAND_T_S 1.0
+
+hs_sim_opts hs_sim_opts_default(void)
+{
+    hs_sim_opts o = {HS_SIM_DT_DEFAULT, 1.0, NULL, 0.0};
+    return o;
+}
+
+size_t hs_sim_output_points(const hs_cycle *c, const hs_sim_opts *o)
+{
+    double dur = c->t_s[c->n - 1] - c->t_s[0];
+    if (!(o->interval_s > 0.0))
+        return 0;
+    return (size_t)floor(dur / o->interval_s + 1e-9) + 1;
+}
+
+/* Everything fixed for one run. */
+typedef struct ctx {
+    const hs_vehicle *v;
+    const hs_cycle *c;
+    const signed char *gears; /* prescribed gears or NULL */
+    hs_engine eng;
+    hs_psi_tab psi;
+    hs_tab pow_c;     /* (p_c / p_amb)^((k-1)/k), compressor */
+    hs_tab pow_t;     /* (1 - X)^(k_e / (k_e - 1)): turbine pressure ratio for work share X */
+    double x_max;     /* largest X (p_em = 5 p_amb) */
+    double m_v;       /* vehicle translating + wheel inertia as mass, kg */
+    double j_e;       /* engine + gearbox input inertia, kg m^2 */
+    double eta;       /* gearbox x final drive */
+    double p_el;      /* electrical load, W */
+    double c_cyl_w;   /* eta_v V_d / (4 pi R): cylinder flow per (w p / T) */
+    double cp_air;
+} ctx;
+
+static double gear_total(const hs_vehicle *v, int g)
+{
+    return v->gear_ratio[g - 1] * v->final_drive_ratio;
+}
+
+/* min and max of the trace over [t - BAND_T_S, t + BAND_T_S] (linear trace: the ends
+ * and the points in between). */
+static void band_at(const hs_cycle *c, double t, size_t *hint, double *lo, double *hi)
+{
+    double ta = t - BAND_T_S, tb = t + BAND_T_S;
+    size_t h = *hint;
+    double va = hs_cycle_speed_at(c, ta, &h);
+    *hint = h;
+    double vb = hs_cycle_speed_at(c, tb, &h);
+    double mn = va < vb ? va : vb, mx = va > vb ? va : vb;
+    for (size_t i = *hint + 1; i < c->n && c->t_s[i] < tb; i++) {
+        double x = c->v_ms[i];
+        if (x < mn)
+            mn = x;
+        if (x > mx)
+            mx = x;
+    }
+    *lo = mn;
+    *hi = mx;
+}
+
+/* Next non-zero prescribed gear within SYNC_LOOKAHEAD_S after interval i, or 0. */
+static int next_gear(const ctx *x, size_t i)
+{
+    double t_end = x->c->t_s[i] + SYNC_LOOKAHEAD_S;
+    for (size_t j = i + 1; j + 1 < x->c->n && x->c->t_s[j] <= t_end; j++)
+        if (x->gears[j] > 0)
+            return x->gears[j];
+    return 0;
+}
+
+/* Gas path for one step: boost source (lagged target, compressor), intake manifold, engine-
+ * out temperature, VGT from the turbocharger's power balance, exhaust manifold. */
+typedef struct gas {
+    double p_c, p_im, t_im, p_em, t_em;
+} gas;
+
+static void gas_step(const ctx *x, gas *g, double dt, double w, double t_e, double t_fl,
+                     double mdot_f, double *mdot_air)
+{
+    const hs_vehicle *v = x->v;
+    double load = t_fl > 0.0 ? t_e / t_fl : 0.0;
+    load = load < 0.0 ? 0.0 : (load > 1.0 ? 1.0 : load);
+    double spd = (w - v->idle_speed_rads) / (v->boost_speed_full_rads - v->idle_speed_rads);
+    spd = spd < 0.0 ? 0.0 : (spd > 1.0 ? 1.0 : spd);
+    double p_ref = v->p_amb_pa + v->boost_dp_max_pa * load * spd;
+    g->p_c += (p_ref - g->p_c) * dt / (v->boost_tau_s + dt); /* implicit first-order lag */
+
+    double pr = hs_tab_eval(&x->pow_c, g->p_c / v->p_amb_pa, NULL) - 1.0;
+    double t_c = v->t_amb_k * (1.0 + pr / v->compressor_eff);
+    double t_ic = t_c - v->intercooler_eff * (t_c - v->t_amb_k);
+
+    double mdot_c;
+    double mcyl = hs_intake_step(&g->p_im, &g->t_im, v->v_im_m3, v->r_air_j_kgk, v->kappa_air,
+                                 dt, v->intake_conductance_kg_s_pa, g->p_c, t_ic,
+                                 x->c_cyl_w * w, &mdot_c);
+    *mdot_air = mcyl;
+    double mdot_e = mcyl + mdot_f;
+    double t_eo = g->t_im;
+    if (mdot_e > 0.0)
+        t_eo += v->exh_heat_share * mdot_f * v->fuel_lhv_j_kg / (mdot_e * v->cp_exh_j_kgk);
+
+    /* VGT: the area for which the turbine's power equals the compressor's */
+    double area = v->exh_orifice_area_m2;
+    /* quasi-steady turbocharger: the compressor delivers the engine's flow (the transient
+     * filling of the intake volume would make the VGT chatter without changing energy) */
+    (void)mdot_c;
+    double p_comp = mcyl * x->cp_air * v->t_amb_k * pr / v->compressor_eff;
+    if (p_comp > 0.0 && mdot_e > 0.0) {
+        double xs = p_comp / (mdot_e * v->cp_exh_j_kgk * g->t_em * v->turbine_eff);
+        if (xs >= x->x_max) {
+            area = v->exh_orifice_area_min_m2;
+        } else {
+            double pi_t = hs_tab_eval(&x->pow_t, 1.0 - xs, NULL);
+            double dpsi;
+            double psi = hs_psi_eval(&x->psi, pi_t, &dpsi);
+            double flow_open = area * v->p_amb_pa / pi_t / sqrt(v->r_exh_j_kgk * g->t_em) * psi;
+            if (flow_open > mdot_e) {
+                area *= mdot_e / flow_open;
+                if (area < v->exh_orifice_area_min_m2)
+                    area = v->exh_orifice_area_min_m2;
+            }
+        }
+    }
+    hs_exhaust_step(&g->p_em, &g->t_em, v->v_em_m3, v->r_exh_j_kgk, v->kappa_exh, dt, mdot_e,
+                    t_eo, area, v->p_amb_pa, &x->psi);
+}
+
+static hs_status check_opts(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
+                            hs_diag *d)
+{
+    if (!(o->dt_s >= HS_SIM_DT_MIN && o->dt_s <= HS_SIM_DT_MAX))
+        return hs_fail(d, HS_E_INVALID, "dt_s", -1, "must be in [0.0005, 0.25] s");
+    if (!(o->interval_s >= o->dt_s) || !isfinite(o->interval_s))
+        return hs_fail(d, HS_E_INVALID, "interval_s", -1, "must be finite and >= dt_s");
+    if (!(o->extra_electrical_w >= 0.0) || !isfinite(o->extra_electrical_w))
+        return hs_fail(d, HS_E_INVALID, "extra_electrical_w", -1, "must be finite and >= 0");
+    if (o->gear)
+        for (size_t i = 0; i < c->n; i++)
+            if (o->gear[i] < 0 || o->gear[i] > v->n_gears)
+                return hs_fail(d, HS_E_INVALID, "gear", (long)i,
+                               "must be in [0, number of gears]");
+    double dur = c->t_s[c->n - 1] - c->t_s[0];
+    if (dur / o->dt_s > (double)HS_SIM_MAX_STEPS)
+        return hs_fail(d, HS_E_LIMIT, "dt_s", -1, "too many steps: at most 1e7 per run");
+    return HS_OK;
+}
+
+static void put(hs_sim_series *s, size_t k, double *col, double x)
+{
+    (void)s;
+    if (col)
+        col[k] = x;
+}
+
+typedef struct sample {
+    double t, v_ref, v, gear, clutch, w, te, p, fuel, bte;
+} sample;
+
+static void record(hs_sim_series *s, size_t k, const sample *m, const gas *g)
+{
+    put(s, k, s->t_s, m->t);
+    put(s, k, s->v_ref_ms, m->v_ref);
+    put(s, k, s->v_ms, m->v);
+    put(s, k, s->gear, m->gear);
+    put(s, k, s->clutch, m->clutch);
+    put(s, k, s->engine_speed_rads, m->w);
+    put(s, k, s->engine_torque_nm, m->te);
+    put(s, k, s->engine_power_w, m->p);
+    put(s, k, s->fuel_kg_s, m->fuel);
+    put(s, k, s->bte, m->bte);
+    put(s, k, s->p_im_pa, g->p_im);
+    put(s, k, s->p_em_pa, g->p_em);
+    put(s, k, s->t_im_k, g->t_im);
+    put(s, k, s->t_em_k, g->t_em);
+}
+
+hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
+                     hs_sim_series *series, hs_sim_summary *out, hs_diag *d)
+{
+    hs_status st = hs_vehicle_check(v, d);
+    if (st != HS_OK)
+        return st;
+    if ((st = hs_cycle_check(c, v->n_gears, d)) != HS_OK)
+        return st;
+    if ((st = check_opts(v, c, o, d)) != HS_OK)
+        return st;
+    size_t n_out = hs_sim_output_points(c, o);
+    if (series) {
+        if (series->capacity < n_out)
+            return hs_fail(d, HS_E_NOMEM, "capacity", -1, "series capacity too small");
+        series->n = 0;
+    }
+
+    ctx x;
+    x.v = v;
+    x.c = c;
+    x.gears = o->gear ? o->gear : c->gear;
+    hs_engine_prep(v, &x.eng);
+    hs_psi_tab_init(&x.psi, v->kappa_exh);
+    hs_tab_pow(&x.pow_c, 1.0, 1.0 + (v->boost_dp_max_pa + 1e4) / v->p_amb_pa,
+               (v->kappa_air - 1.0) / v->kappa_air);
+    double ye = (v->kappa_exh - 1.0) / v->kappa_exh;
+    x.x_max = 1.0 - pow(0.2, ye);
+    hs_tab_pow(&x.pow_t, 1.0 - x.x_max, 1.0, 1.0 / ye);
+    x.m_v = v->mass_kg + v->wheel_inertia_kgm2 / (v->wheel_radius_m * v->wheel_radius_m);
+    x.j_e = v->engine_inertia_kgm2 + v->gearbox_inertia_kgm2;
+    x.eta = v->gearbox_eff * v->final_drive_eff;
+    x.p_el = v->electrical_load_w + o->extra_electrical_w;
+    x.c_cyl_w = v->eta_vol * v->displacement_m3 / (4.0 * 3.14159265358979323846 *
+                                                    v->r_air_j_kgk);
+    x.cp_air = v->kappa_air * v->r_air_j_kgk / (v->kappa_air - 1.0);
+    const double r = v->wheel_radius_m, lhv = v->fuel_lhv_j_kg;
+
+    /* state */
+    double t = c->t_s[0], t_end = c->t_s[c->n - 1];
+    size_t hint = 0, bhint = 0;
+    double vs = c->v_ms[0];
+    double w = v->idle_speed_rads;
+    int mode = CL_OPEN, gear = 0;
+    double shift_left = 0.0, held = 0.0;
+    hs_driver drv = {0.0, 0.0};
+    double gov_i = 0.0;
+    gas g = {v->p_amb_pa, v->p_amb_pa, v->t_amb_k, v->p_amb_pa, 450.0};
+    double mdot_air = 0.0;
+
+    hs_sim_summary s = {0};
+    double ke0 = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w;
+    double sq_err = 0.0, out_time = 0.0, fuel_pos = 0.0;
+    unsigned warn = 0;
+    size_t k_out = 0;
+    double next_out = t;
+    s.max_power_w = -INFINITY;
+
+    {
+        double t_alt = x.p_el / (v->alternator_eff * w);
+        double f0 = hs_engine_fuel(&x.eng, w, t_alt, 0.0);
+        sample m = {t, vs, vs, 0, 0, w, t_alt, t_alt * w, f0, t_alt * w / (f0 * lhv)};
+        if (series)
+            record(series, k_out, &m, &g);
+        k_out++;
+        next_out = c->t_s[0] + k_out * o->interval_s;
+    }
+
+    while (t < t_end - 1e-9) {
+        double h = o->dt_s;
+        if (t + h > t_end - 1e-9)
+            h = t_end - t;
+        double t1 = t + h;
+        size_t iv = hs_cycle_interval(c, t, &hint);
+        double v_ref0 = hs_cycle_speed_at(c, t, &hint);
+        double v_ref1 = hs_cycle_speed_at(c, t1, &hint);
+        double grade = c->grade ? c->grade[iv] : 0.0;
+        double f_road = hs_road_load(v, vs, grade);
+        double e = v_ref0 - vs;
+        double a_des = hs_driver_accel(&drv, (v_ref1 - v_ref0) / h, e, h);
+        double p_pump = g.p_em - g.p_im;
+
+        /* 1. gear */
+        int g_cmd;
+        double a_ff = (v_ref1 - v_ref0) / h;
+        if (x.gears) {
+            g_cmd = x.gears[iv];
+        } else if (shift_left > 0.0) {
+            g_cmd = gear; /* a change is under way */
+        } else {
+            /* gear from the trace's demand, not the PID's: catching up must not shift */
+            g_cmd = hs_gear_rule(v, mode == CL_OPEN ? 0 : gear, vs, x.m_v * a_ff + f_road,
+                                 held);
+            if (gear > 0 && mode != CL_OPEN && g_cmd == 0 && a_des > 0.0)
+                g_cmd = gear;
+        }
+        held += h;
+        /* 2. clutch */
+        if (g_cmd == 0) {
+            mode = CL_OPEN;
+            gear = 0;
+            shift_left = 0.0;
+        } else if (g_cmd != gear) {
+            if (gear != 0 && mode != CL_OPEN && vs > 0.1)
+                shift_left = v->shift_time_s;
+            if (gear != 0 || mode != CL_OPEN)
+                held = 0.0;
+            mode = CL_OPEN;
+            gear = g_cmd;
+        }
+        if (shift_left > 0.0)
+            shift_left -= h;
+        double kr = gear > 0 ? gear_total(v, gear) / r : 0.0;
+        double w_c = kr * vs;
+        if (mode == CL_OPEN && gear > 0 && shift_left <= 0.0) {
+            if (w_c >= v->idle_speed_rads * STALL_SHARE) {
+                /* lock-up: momentum conserved, the kinetic energy lost goes to the clutch */
+                double j_v = x.m_v / (kr * kr);
+                double ws = (x.j_e * w + j_v * w_c) / (x.j_e + j_v);
+                double e0k = 0.5 * x.j_e * w * w + 0.5 * j_v * w_c * w_c;
+                s.driveline_loss_j += e0k - 0.5 * (x.j_e + j_v) * ws * ws;
+                w = ws;
+                vs = ws / kr;
+                w_c = ws;
+                mode = CL_LOCK;
+            } else if (a_des > 0.0) {
+                mode = CL_SLIP;
+            }
+        }
+        if (mode == CL_LOCK && w_c < v->idle_speed_rads * STALL_SHARE)
+            mode = a_des > 0.0 ? CL_SLIP : CL_OPEN;
+        if (mode != CL_LOCK && mode != CL_OPEN)
+            f_road = hs_road_load(v, vs, grade);
+        f_road = hs_road_load(v, vs, grade);
+
+        /* 3.-4. torques and the forward step */
+        double w_alt = w > W_ALT_MIN ? w : W_ALT_MIN;
+        double t_alt = x.p_el / (v->alternator_eff * w_alt);
+        double t_fl = hs_vehicle_full_load(v, w);
+        double t_min = hs_engine_motoring(&x.eng, w, p_pump);
+        double t_max = w >= v->rev_limit_rads ? t_min : t_fl;
+        double t_smoke = hs_engine_smoke(&x.eng, w, g.p_im, g.t_im, p_pump);
+        if (t_smoke < t_max)
+            t_max = t_smoke > t_min ? t_smoke : t_min;
+        if (w >= v->rev_limit_rads)
+            warn |= HS_SIM_WARN_REV_LIMIT;
+        double t_e, f_brake = 0.0, a, w1, v1, loss_p = 0.0, slip_p = 0.0;
+        int sat = 0;
+        if (mode == CL_LOCK) {
+            double drag = v->gearbox_drag_nm + v->gearbox_drag_nm_s * w;
+            double y = (x.m_v * a_des + f_road) / kr;
+            double t_in = hs_gearbox_in(x.eta, drag, y);
+            double t_req = t_in + t_alt + x.j_e * kr * a_des;
+            if (t_req > t_max) {
+                t_e = t_max;
+                sat = 1;
+                if (e > BAND_V_MS)
+                    warn |= HS_SIM_WARN_FULL_LOAD;
+            } else if (t_req < t_min) {
+                t_e = t_min;
+            } else {
+                t_e = t_req;
+            }
+            if (t_e == t_req) {
+                a = a_des;
+            } else {
+                /* a (m_v + eta_x J kr^2) = kr (eta_x (T_e - T_alt) - drag) - F_road - F_brake */
+                double ex = x.eta;
+                double num = kr * (ex * (t_e - t_alt) - drag) - f_road;
+                a = num / (x.m_v + ex * x.j_e * kr * kr);
+                if (t_e - t_alt - x.j_e * kr * a < 0.0) {
+                    ex = 2.0 - x.eta;
+                    num = kr * (ex * (t_e - t_alt) - drag) - f_road;
+                    a = num / (x.m_v + ex * x.j_e * kr * kr);
+                }
+                if (t_e == t_min && a > a_des) {
+                    /* brakes take the rest */
+                    t_in = t_e - t_alt - x.j_e * kr * a_des;
+                    f_brake = kr * hs_gearbox_out(x.eta, drag, t_in) - f_road - x.m_v * a_des;
+                    if (f_brake < 0.0)
+                        f_brake = 0.0;
+                    else
+                        a = a_des;
+                    sat = f_brake > 0.0 ? 0 : -1;
+                }
+            }
+            t_in = t_e - t_alt - x.j_e * kr * a;
+            v1 = vs + a * h;
+            w1 = kr * v1;
+            loss_p = (t_in - hs_gearbox_out(x.eta, drag, t_in)) * 0.5 * (w + w1);
+        } else {
+            /* engine on the governor: idle, launch speed or the next gear's speed */
+            double w_t = v->idle_speed_rads, t_cl = 0.0, drag = 0.0;
+            if (mode == CL_SLIP) {
+                w_t = v->clutch_launch_speed_rads;
+                drag = v->gearbox_drag_nm + v->gearbox_drag_nm_s * w_c;
+                double y = (x.m_v * a_des + f_road) / kr;
+                t_cl = hs_gearbox_in(x.eta, drag, y);
+                double cap = v->clutch_max_torque_nm;
+                double lim = t_max - t_alt;
+                if (lim < cap)
+                    cap = lim > 0.0 ? lim : 0.0;
+                if (t_cl > cap) {
+                    t_cl = cap;
+                    sat = 1;
+                    if (cap == v->clutch_max_torque_nm)
+                        warn |= HS_SIM_WARN_CLUTCH;
+                }
+                if (t_cl < 0.0)
+                    t_cl = 0.0;
+            } else {
+                int ng = gear > 0 ? gear : (x.gears ? next_gear(&x, iv) : 0);
+                if (ng > 0) {
+                    double ws = gear_total(v, ng) / r * vs;
+                    if (ws > w_t)
+                        w_t = ws < v->rev_limit_rads ? ws : v->rev_limit_rads;
+                }
+                if (a_des > 0.0)
+                    sat = 1;
+            }
+            double ff = t_alt + t_cl;
+            double kp = v->idle_gov_kp_nm_s, ki = v->idle_gov_ki_nm;
+            w1 = (w + h / x.j_e * (kp * w_t + ki * gov_i)) / (1.0 + h * kp / x.j_e);
+            t_e = ff + kp * (w_t - w1) + ki * gov_i;
+            if (t_e > t_max || t_e < t_min) {
+                t_e = t_e > t_max ? t_max : t_min;
+                w1 = w + h * (t_e - ff) / x.j_e;
+            } else {
+                gov_i += (w_t - w1) * h;
+            }
+            /* vehicle side */
+            double f_av = -f_road;
+            if (mode == CL_SLIP)
+                f_av += kr * hs_gearbox_out(x.eta, drag, t_cl);
+            f_brake = f_av - x.m_v * a_des;
+            if (f_brake < 0.0)
+                f_brake = 0.0;
+            a = (f_av - f_brake) / x.m_v;
+            if (vs + a * h < 0.0) {
+                a = -vs / h;
+                f_brake = f_av - x.m_v * a;
+            }
+            v1 = vs + a * h;
+            if (mode == CL_SLIP) {
+                double wc1 = kr * v1;
+                loss_p = (t_cl - hs_gearbox_out(x.eta, drag, t_cl)) * 0.5 * (w_c + wc1);
+                slip_p = t_cl * (0.5 * (w + w1) - 0.5 * (w_c + wc1));
+            }
+        }
+        double w_mid = 0.5 * (w + w1), v_mid = 0.5 * (vs + v1);
+        double fuel = t_e > t_min ? hs_engine_fuel(&x.eng, w_mid, t_e, p_pump) : 0.0;
+        double p_u = t_e * w_mid;
+
+        /* energy ledger */
+        s.crank_work_j += p_u * h;
+        s.alternator_work_j += t_alt * w_mid * h;
+        s.road_load_work_j += f_road * v_mid * h;
+        s.brake_work_j += f_brake * v_mid * h;
+        s.driveline_loss_j += (loss_p + slip_p) * h;
+
+        /* 5. gas path */
+        gas_step(&x, &g, h, w1, t_e, t_fl, fuel, &mdot_air);
+        (void)mdot_air;
+
+        /* advance */
+        vs = v1;
+        w = w1;
+        t = t1;
+        if (mode == CL_SLIP && kr * vs >= w) {
+            double j_v = x.m_v / (kr * kr), w_c1 = kr * vs;
+            double ws = (x.j_e * w + j_v * w_c1) / (x.j_e + j_v);
+            s.driveline_loss_j += 0.5 * x.j_e * w * w + 0.5 * j_v * w_c1 * w_c1 -
+                                  0.5 * (x.j_e + j_v) * ws * ws;
+            w = ws;
+            vs = ws / kr;
+            mode = CL_LOCK;
+        }
+
+        /* statistics */
+        s.fuel_kg += fuel * h;
+        s.distance_m += v_mid * h;
+        if (p_u > s.max_power_w) {
+            s.max_power_w = p_u;
+            s.max_power_t_s = t;
+        }
+        if (p_u > 0.0) {
+            s.positive_work_j += p_u * h;
+            s.positive_time_s += h;
+            fuel_pos += fuel * h;
+        }
+        double e1 = vs - v_ref1;
+        sq_err += e1 * e1 * h;
+        if (fabs(e1) > s.speed_max_error_ms)
+            s.speed_max_error_ms = fabs(e1);
+        double lo, hi;
+        band_at(c, t, &bhint, &lo, &hi);
+        if (vs < lo - BAND_V_MS || vs > hi + BAND_V_MS)
+            out_time += h;
+        s.steps++;
+        hs_driver_update(&drv, v_ref1 - vs, h, sat);
+
+        while (k_out < n_out && t >= next_out - 0.5 * h) {
+            if (series) {
+                double bte = p_u > 0.0 && fuel > 0.0 ? p_u / (fuel * lhv) : 0.0;
+                double clutch = mode == CL_LOCK ? 1.0 : (mode == CL_SLIP ? 0.5 : 0.0);
+                sample m = {next_out, v_ref1, vs, gear, clutch, w, t_e, p_u, fuel, bte};
+                record(series, k_out, &m, &g);
+            }
+            k_out++;
+            next_out = c->t_s[0] + k_out * o->interval_s;
+        }
+    }
+    if (series)
+        series->n = k_out;
+
+    s.duration_s = t_end - c->t_s[0];
+    s.kinetic_change_j = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w - ke0;
+    s.closure_residual_j = s.crank_work_j - s.road_load_work_j - s.driveline_loss_j -
+                           s.brake_work_j - s.alternator_work_j - s.kinetic_change_j;
+    s.mean_positive_power_w = s.positive_time_s > 0.0 ? s.positive_work_j / s.positive_time_s
+                                                      : 0.0;
+    s.mean_bte = fuel_pos > 0.0 ? s.positive_work_j / (fuel_pos * lhv) : 0.0;
+    s.speed_rms_error_ms = s.duration_s > 0.0 ? sqrt(sq_err / s.duration_s) : 0.0;
+    s.within_tolerance_share = s.duration_s > 0.0 ? 1.0 - out_time / s.duration_s : 1.0;
+    if (s.within_tolerance_share < 1.0 - TRACE_WARN_SHARE)
+        warn |= HS_SIM_WARN_TRACE;
+    s.warnings = warn;
+    *out = s;
+    return HS_OK;
+}
