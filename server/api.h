@@ -18,6 +18,9 @@
 /* Largest power grid of a break-even request (points per curve). */
 #define API_BE_MAX_POINTS 100000
 
+/* Most time-series points one simulate answer may hold (output/interval_s limit). */
+#define API_SIM_MAX_POINTS 200000
+
 /* POST /v1/break-even, `hhosim break-even`: the paper's Fig. 5 curves. */
 hs_status api_break_even(const char *body, size_t len, buf *out, jr_ctx *err);
 
@@ -26,5 +29,16 @@ hs_status api_cycles(buf *out);
 
 /* GET /v1/cycles/{name}, `hhosim cycle NAME`: the cycle's t_s, v_kmh and gear arrays. */
 hs_status api_cycle(const char *name, buf *out, jr_ctx *err);
+
+/* POST /v1/simulate, `hhosim simulate`: the forward model over a cycle (summary, 1 Hz time
+ * series, break-even curves up to the cycle's maximum power). */
+hs_status api_simulate(const char *body, size_t len, buf *out, jr_ctx *err);
+
+/* The same run, answered as CSV: the time series with a header row (Accept: text/csv). */
+hs_status api_simulate_csv(const char *body, size_t len, buf *out, jr_ctx *err);
+
+/* GET /v1/vehicles, /v1/vehicles/{name}, `hhosim vehicles`, `hhosim vehicle NAME`. */
+hs_status api_vehicles(buf *out);
+hs_status api_vehicle(const char *name, buf *out, jr_ctx *err);
 
 #endif

@@ -21,6 +21,11 @@ static void usage(FILE *f)
           "                        --table prints a text table instead of JSON\n"
           "  cycles                the built-in driving cycles with their statistics\n"
           "  cycle NAME            one cycle's t_s, v_kmh (and gear) arrays\n"
+          "  simulate [--csv] [FILE|-]\n"
+          "                        the forward vehicle model over a cycle (summary, time\n"
+          "                        series, break-even curves); --csv: the time series as CSV\n"
+          "  vehicles              the vehicle presets with every parameter\n"
+          "  vehicle NAME          one preset\n"
           "  serve [FLAGS]         the HTTP/JSON daemon (hhosim serve --help; docs/http.md)\n"
           "  version               print the version\n"
           "Requests are JSON, read from FILE or standard input; answers are JSON on stdout.\n",
@@ -105,6 +110,20 @@ int main(int argc, char **argv)
         return run_table(argc - 1, argv + 1);
     if (strcmp(cmd, "break-even") == 0)
         return run_body_op(api_break_even, argc, argv);
+    if (strcmp(cmd, "simulate") == 0 && argc >= 3 && strcmp(argv[2], "--csv") == 0)
+        return run_body_op(api_simulate_csv, argc - 1, argv + 1);
+    if (strcmp(cmd, "simulate") == 0)
+        return run_body_op(api_simulate, argc, argv);
+    if (strcmp(cmd, "vehicles") == 0 && argc == 2) {
+        buf out = BUF_INIT;
+        return finish(api_vehicles(&out), &out, NULL);
+    }
+    if (strcmp(cmd, "vehicle") == 0 && argc == 3) {
+        buf out = BUF_INIT;
+        jr_ctx err;
+        jr_init(&err);
+        return finish(api_vehicle(argv[2], &out, &err), &out, &err);
+    }
     if (strcmp(cmd, "cycles") == 0 && argc == 2) {
         buf out = BUF_INIT;
         return finish(api_cycles(&out), &out, NULL);
