@@ -19,3 +19,20 @@ void hs_engine_prep(const hs_vehicle *v, hs_engine *e)
                                                (v->r_air_j_kgk * v->lambda_min * v->afr_stoich)
                                          : 0.0;
 }
+
+void hs_fl_tab_init(const hs_vehicle *v, hs_fl_tab *f)
+{
+    f->w = v->fl_speed_rads;
+    f->t = v->fl_torque_nm;
+    f->n = v->n_fl;
+    f->w0 = v->fl_speed_rads[0];
+    double h = (v->fl_speed_rads[v->n_fl - 1] - f->w0) / HS_FL_CELLS;
+    f->inv_h = 1.0 / h;
+    int i = 0;
+    for (int c = 0; c < HS_FL_CELLS; c++) {
+        double wc = f->w0 + c * h;
+        while (i + 2 < f->n && wc >= f->w[i + 1])
+            i++;
+        f->seg[c] = (unsigned char)i;
+    }
+}

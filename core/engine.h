@@ -27,6 +27,34 @@ typedef struct hs_engine {
                              (R lambda_min AFR); 0 = no smoke limit */
 } hs_engine;
 
+/* The full-load curve with an O(1) exact lookup: a uniform grid of cells over the speed
+ * range, each holding the curve segment its left edge falls in; a lookup then advances at
+ * most over the few breakpoints inside one cell. Same values as hs_vehicle_full_load. */
+#define HS_FL_CELLS 64
+typedef struct hs_fl_tab {
+    const double *w, *t;  /* the vehicle's curve */
+    int n;
+    double w0, inv_h;
+    unsigned char seg[HS_FL_CELLS];
+} hs_fl_tab;
+
+void hs_fl_tab_init(const hs_vehicle *v, hs_fl_tab *f);
+
+static inline double hs_fl_eval(const hs_fl_tab *f, double w)
+{
+    if (w <= f->w[0])
+        return f->t[0];
+    if (w >= f->w[f->n - 1])
+        return f->t[f->n - 1];
+    int c = (int)((w - f->w0) * f->inv_h);
+    if (c >= HS_FL_CELLS)
+        c = HS_FL_CELLS - 1;
+    int i = f->seg[c];
+    while (w > f->w[i + 1])
+        i++;
+    return f->t[i] + (w - f->w[i]) / (f->w[i + 1] - f->w[i]) * (f->t[i + 1] - f->t[i]);
+}
+
 /* Fold v's engine parameters into *e. */
 void hs_engine_prep(const hs_vehicle *v, hs_engine *e);
 

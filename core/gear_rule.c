@@ -4,7 +4,8 @@
 /* Below this speed (m/s) the car counts as stopped for gear choice. */
 #define STOP_MS 0.5
 
-int hs_gear_rule(const hs_vehicle *v, int gear, double v_ms, double f_req, double held_s)
+int hs_gear_rule(const hs_vehicle *v, const hs_fl_tab *fl, int gear, double v_ms, double f_req,
+                 double held_s)
 {
     if (v_ms < STOP_MS)
         return f_req > 0.0 ? 1 : 0;
@@ -16,12 +17,13 @@ int hs_gear_rule(const hs_vehicle *v, int gear, double v_ms, double f_req, doubl
     for (int g = 1; g <= v->n_gears; g++) {
         double gr = v->gear_ratio[g - 1] * v->final_drive_ratio;
         w[g] = wr * gr;
+        if (w[g] < v->shift_down_speed_rads || w[g] > w_hi)
+            continue;
         double t_need = 0.0;
         if (f_req > 0.0)
             t_need = (f_req * v->wheel_radius_m / gr + v->gearbox_drag_nm +
                       v->gearbox_drag_nm_s * w[g]) / eta;
-        usable[g] = w[g] >= v->shift_down_speed_rads && w[g] <= w_hi &&
-                    t_need <= v->shift_max_load * hs_vehicle_full_load(v, w[g]);
+        usable[g] = t_need <= v->shift_max_load * hs_fl_eval(fl, w[g]);
     }
     if (gear >= 1 && gear <= v->n_gears && usable[gear] && held_s < v->shift_min_gear_time_s)
         return gear;

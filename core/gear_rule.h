@@ -14,10 +14,12 @@
 #ifndef HS_GEAR_RULE_H
 #define HS_GEAR_RULE_H
 
+#include "engine.h"
 #include "vehicle.h"
 
 /* Gear (0 = neutral) for speed v_ms with demanded wheel force f_req (N), current gear and
- * the time it has been held. */
-int hs_gear_rule(const hs_vehicle *v, int gear, double v_ms, double f_req, double held_s);
+ * the time it has been held; fl is v's full-load curve (hs_fl_tab_init). */
+int hs_gear_rule(const hs_vehicle *v, const hs_fl_tab *fl, int gear, double v_ms, double f_req,
+                 double held_s);
 
 #endif

@@ -59,10 +59,9 @@ double hs_intake_step(double *p, double *t, double vol, double r, double kappa, 
     double p1 = (p0 + g * cond * p_src * t_in) / (1.0 + g * (cond * t_in + c_cyl));
     double mi = cond * (p_src - p1);
     double mo = c_cyl * p1 / t0;
-    double m = p1 * vol / (r * t0);
     double in = mi > 0.0 ? mi : 0.0;
     double out = mo + (mi < 0.0 ? -mi : 0.0);
-    double k = dt / m;
+    double k = dt * r * t0 / (p1 * vol); /* dt / m */
     *t = (t0 + k * kappa * in * t_src) / (1.0 + k * (in + (kappa - 1.0) * out));
     *p = p1;
     *mdot_in = mi;
@@ -77,8 +76,8 @@ double hs_exhaust_step(double *p, double *t, double vol, double r, double kappa,
     double c = cda / sqrt(r * t0);
     double g = dt * kappa * r / vol;
     /* implicit Euler in p, p1 = p0 + g (mdot_in t_in - mo(p1) t0), by Newton from p0: the
-     * first iterate is the linearly implicit step; more only while it moves (a large drop
-     * of the inflow can overshoot the concave outflow law), at most 4 */
+     * first iterate is the linearly implicit step; more only after a large pressure drop
+     * (a sudden loss of inflow can overshoot the convex outflow law), at most 4 */
     double p1 = p0, mo = 0.0, dmo = 0.0;
     for (int it = 0; it < 4; it++) {
         double pi = p_down / p1, dpsi;
@@ -91,13 +90,15 @@ double hs_exhaust_step(double *p, double *t, double vol, double r, double kappa,
         if (pn < 0.5 * p1)
             pn = 0.5 * p1;
         p1 = pn;
-        if (fabs(step) < 1e-6 * p0 || it == 3)
+        /* the linearly implicit step is accurate unless it dropped far towards p_down */
+        if (it == 0 && p1 > p0 - 0.3 * (p0 - p_down))
+            break;
+        if (fabs(step) < 1e-6 * p0)
             break;
     }
     /* mass conserved in the step: the outflow that the pressure update used */
     mo = (mdot_in * t_in - (p1 - p0) / g) / t0;
-    double m = p1 * vol / (r * t0);
-    double k = dt / m;
+    double k = dt * r * t0 / (p1 * vol); /* dt / m */
     double in = mdot_in > 0.0 ? mdot_in : 0.0;
     double out = mo > 0.0 ? mo : 0.0;
     *t = (t0 + k * kappa * in * t_in) / (1.0 + k * (in + (kappa - 1.0) * out));

@@ -62,6 +62,7 @@ typedef struct ctx {
     const hs_cycle *c;
     const signed char *gears; /* prescribed gears or NULL */
     hs_engine eng;
+    hs_fl_tab fl;
     hs_psi_tab psi;
     hs_tab pow_c;     /* (p_c / p_amb)^((k-1)/k), compressor */
     hs_tab pow_t;     /* (1 - X)^(k_e / (k_e - 1)): turbine pressure ratio for work share X */
@@ -80,22 +81,33 @@ static double gear_total(const hs_vehicle *v, int g)
 }
 
 /* min and max of the trace over [t - BAND_T_S, t + BAND_T_S] (linear trace: the ends
- * and the points in between). */
+ * and the points in between). *hint: interval holding t - BAND_T_S, moved forwards. */
 static void band_at(const hs_cycle *c, double t, size_t *hint, double *lo, double *hi)
 {
+    const double *ts = c->t_s, *vs = c->v_ms;
+    size_t last = c->n - 1;
     double ta = t - BAND_T_S, tb = t + BAND_T_S;
-    size_t h = *hint;
-    double va = hs_cycle_speed_at(c, ta, &h);
-    *hint = h;
-    double vb = hs_cycle_speed_at(c, tb, &h);
-    double mn = va < vb ? va : vb, mx = va > vb ? va : vb;
-    for (size_t i = *hint + 1; i < c->n && c->t_s[i] < tb; i++) {
-        double x = c->v_ms[i];
-        if (x < mn)
-            mn = x;
-        if (x > mx)
-            mx = x;
+    size_t i = *hint;
+    while (i + 1 < last && ts[i + 1] <= ta)
+        i++;
+    *hint = i;
+    double va = ta <= ts[0] ? vs[0]
+                            : vs[i] + (ta - ts[i]) / (ts[i + 1] - ts[i]) * (vs[i + 1] - vs[i]);
+    double mn = va, mx = va;
+    size_t j = i + 1;
+    for (; j <= last && ts[j] < tb; j++) {
+        if (vs[j] < mn)
+            mn = vs[j];
+        if (vs[j] > mx)
+            mx = vs[j];
     }
+    double vb = j > last ? vs[last]
+                         : vs[j - 1] + (tb - ts[j - 1]) / (ts[j] - ts[j - 1]) *
+                                           (vs[j] - vs[j - 1]);
+    if (vb < mn)
+        mn = vb;
+    if (vb > mx)
+        mx = vb;
     *lo = mn;
     *hi = mx;
 }
@@ -238,6 +250,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     x.c = c;
     x.gears = o->gear ? o->gear : c->gear;
     hs_engine_prep(v, &x.eng);
+    hs_fl_tab_init(v, &x.fl);
     hs_psi_tab_init(&x.psi, v->kappa_exh);
     hs_tab_pow(&x.pow_c, 1.0, 1.0 + (v->boost_dp_max_pa + 1e4) / v->p_amb_pa,
                (v->kappa_air - 1.0) / v->kappa_air);
@@ -256,6 +269,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     /* state */
     double t = c->t_s[0], t_end = c->t_s[c->n - 1];
     size_t hint = 0, bhint = 0;
+    double v_ref_next = c->v_ms[0];
     double vs = c->v_ms[0];
     double w = v->idle_speed_rads;
     int mode = CL_OPEN, gear = 0;
@@ -289,8 +303,9 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             h = t_end - t;
         double t1 = t + h;
         size_t iv = hs_cycle_interval(c, t, &hint);
-        double v_ref0 = hs_cycle_speed_at(c, t, &hint);
+        double v_ref0 = v_ref_next;
         double v_ref1 = hs_cycle_speed_at(c, t1, &hint);
+        v_ref_next = v_ref1;
         double grade = c->grade ? c->grade[iv] : 0.0;
         double f_road = hs_road_load(v, vs, grade);
         double e = v_ref0 - vs;
@@ -306,7 +321,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             g_cmd = gear; /* a change is under way */
         } else {
             /* gear from the trace's demand, not the PID's: catching up must not shift */
-            g_cmd = hs_gear_rule(v, mode == CL_OPEN ? 0 : gear, vs, x.m_v * a_ff + f_road,
+            g_cmd = hs_gear_rule(v, &x.fl, mode == CL_OPEN ? 0 : gear, vs, x.m_v * a_ff + f_road,
                                  held);
             if (gear > 0 && mode != CL_OPEN && g_cmd == 0 && a_des > 0.0)
                 g_cmd = gear;
@@ -353,7 +368,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         /* 3.-4. torques and the forward step */
         double w_alt = w > W_ALT_MIN ? w : W_ALT_MIN;
         double t_alt = x.p_el / (v->alternator_eff * w_alt);
-        double t_fl = hs_vehicle_full_load(v, w);
+        double t_fl = hs_fl_eval(&x.fl, w);
         double t_min = hs_engine_motoring(&x.eng, w, p_pump);
         double t_max = w >= v->rev_limit_rads ? t_min : t_fl;
         double t_smoke = hs_engine_smoke(&x.eng, w, g.p_im, g.t_im, p_pump);

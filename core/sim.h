@@ -21,8 +21,8 @@
 #define HS_SIM_DT_MIN 0.0005
 #define HS_SIM_DT_MAX 0.25
 /* Default step, s: halving it changes cycle fuel and maximum power by < 0.5 % (docs/model.md). */
-#define HS_SIM_DT_DEFAULT 0.1
-/* Largest number of steps one run may take (work limit; 24 h at the default step x 10). */
+#define HS_SIM_DT_DEFAULT 0.2
+/* Largest number of steps one run may take (work limit: a 24 h cycle at 8.6 ms steps). */
 #define HS_SIM_MAX_STEPS 10000000UL
 
 typedef struct hs_sim_opts {
