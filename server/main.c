@@ -8,6 +8,7 @@
 
 #include "api.h"
 #include "cli_io.h"
+#include "cli_probe.h"
 #include "cli_table.h"
 #include "hs_version.h"
 #include "http.h"
@@ -27,6 +28,9 @@ static void usage(FILE *f)
           "  vehicles              the vehicle presets with every parameter\n"
           "  vehicle NAME          one preset\n"
           "  serve [FLAGS]         the HTTP/JSON daemon (hhosim serve --help; docs/http.md)\n"
+          "  probe [--timeout S] [URL]\n"
+          "                        GET a loopback URL (default " CLI_PROBE_DEFAULT_URL "),\n"
+          "                        exit 0 on 2xx: a container health check without curl\n"
           "  version               print the version\n"
           "Requests are JSON, read from FILE or standard input; answers are JSON on stdout.\n",
           f);
@@ -136,6 +140,8 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "serve") == 0)
         return http_serve_main(argc, argv);
+    if (strcmp(cmd, "probe") == 0)
+        return cli_probe_main(argc, argv);
     if (strcmp(cmd, "version") == 0 || strcmp(cmd, "--version") == 0) {
         puts(HS_VERSION);
         return 0;
