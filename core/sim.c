@@ -34,6 +34,9 @@ enum { CL_OPEN = 0, CL_SLIP = 1, CL_LOCK = 2 };
 #define W_ALT_MIN 10.0
 /* Locked clutch opens below this share of idle speed (stall protection). */
 #define STALL_SHARE 0.9
+/* Speed mismatch (share of the gearbox side) below which an open clutch locks at once,
+ * momentum conserved: the vehicle's speed then moves by < 0.6 % in any gear. */
+#define SNAP_SHARE 0.03
 /* How far ahead (s) an open-clutch phase looks for the next gear to rev-match. */
 #define SYNC_LOOKAHEAD_S 3.0
 /* Share of the time outside the band that raises HS_SIM_WARN_TRACE. */
@@ -321,8 +324,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             g_cmd = gear; /* a change is under way */
         } else {
             /* gear from the trace's demand, not the PID's: catching up must not shift */
-            g_cmd = hs_gear_rule(v, &x.fl, mode == CL_OPEN ? 0 : gear, vs, x.m_v * a_ff + f_road,
-                                 held);
+            double f_rule = v_ref1 > 0.0 || vs > 0.5 ? x.m_v * a_ff + f_road : -1.0;
+            g_cmd = hs_gear_rule(v, &x.fl, mode == CL_OPEN ? 0 : gear, vs, f_rule, held);
             if (gear > 0 && mode != CL_OPEN && g_cmd == 0 && a_des > 0.0)
                 g_cmd = gear;
         }
@@ -345,7 +348,14 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         double kr = gear > 0 ? gear_total(v, gear) / r : 0.0;
         double w_c = kr * vs;
         if (mode == CL_OPEN && gear > 0 && shift_left <= 0.0) {
-            if (w_c >= v->idle_speed_rads * STALL_SHARE) {
+            if (w_c >= v->idle_speed_rads * STALL_SHARE && w > w_c * (1.0 + SNAP_SHARE)) {
+                /* engine faster than the gearbox (an upshift: friction alone spins it down
+                 * slowly): engage by slipping, as a driver does */
+                mode = CL_SLIP;
+            } else if (w_c >= v->idle_speed_rads * STALL_SHARE &&
+                       w < w_c * (1.0 - SNAP_SHARE)) {
+                /* engine slower: stay open one more step, the governor rev-matches */
+            } else if (w_c >= v->idle_speed_rads * STALL_SHARE) {
                 /* lock-up: momentum conserved, the kinetic energy lost goes to the clutch */
                 double j_v = x.m_v / (kr * kr);
                 double ws = (x.j_e * w + j_v * w_c) / (x.j_e + j_v);
@@ -424,7 +434,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             /* engine on the governor: idle, launch speed or the next gear's speed */
             double w_t = v->idle_speed_rads, t_cl = 0.0, drag = 0.0;
             if (mode == CL_SLIP) {
-                w_t = v->clutch_launch_speed_rads;
+                /* launch: hold the launch speed; engagement after a change: the gearbox's */
+                w_t = w_c > v->clutch_launch_speed_rads ? w_c : v->clutch_launch_speed_rads;
                 drag = v->gearbox_drag_nm + v->gearbox_drag_nm_s * w_c;
                 double y = (x.m_v * a_des + f_road) / kr;
                 t_cl = hs_gearbox_in(x.eta, drag, y);
