@@ -56,3 +56,27 @@ void http_h_break_even(const http_call *c, http_reply *r)
     jr_init(&err);
     answer(r, api_break_even(c->body, c->body_len, &r->body, &err), &err);
 }
+
+void http_h_vehicles(const http_call *c, http_reply *r)
+{
+    (void)c;
+    answer(r, api_vehicles(&r->body), NULL);
+}
+
+void http_h_vehicle(const http_call *c, http_reply *r)
+{
+    jr_ctx err;
+    jr_init(&err);
+    answer(r, api_vehicle(c->param, &r->body, &err), &err);
+}
+
+void http_h_simulate(const http_call *c, http_reply *r)
+{
+    jr_ctx err;
+    jr_init(&err);
+    bool csv = c->offer == 1;
+    hs_status st = (csv ? api_simulate_csv : api_simulate)(c->body, c->body_len, &r->body, &err);
+    answer(r, st, &err);
+    if (st == HS_OK && csv)
+        r->content_type = "text/csv; charset=utf-8";
+}

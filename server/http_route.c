@@ -19,8 +19,12 @@ static const http_route routes[] = {
      http_h_openapi},
     {"cycles", "/v1/cycles", false, "GET", 0, {JSON}, http_h_cycles},
     {"cycle", "/v1/cycles/", true, "GET", 0, {JSON, CSV}, http_h_cycle},
+    {"vehicles", "/v1/vehicles", false, "GET", 0, {JSON}, http_h_vehicles},
+    {"vehicle", "/v1/vehicles/", true, "GET", 0, {JSON}, http_h_vehicle},
     {"break-even", "/v1/break-even", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON},
      http_h_break_even},
+    {"simulate", "/v1/simulate", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON, CSV},
+     http_h_simulate},
 };
 
 #define NROUTES (sizeof routes / sizeof routes[0])

@@ -12,7 +12,9 @@ pkgs=
 for g in $groups; do
     case $g in
     build) pkgs="$pkgs gcc make pkg-config libjansson-dev libmicrohttpd-dev" ;;
-    test) pkgs="$pkgs libcmocka-dev curl" ;;
+    # nodejs (with npm): the API suite (tests/api, tests/suites/api.sh); Debian's own nodejs
+    # needs its separate npm package too
+    test) pkgs="$pkgs libcmocka-dev curl nodejs" ;;
     bench) pkgs="$pkgs wrk" ;;
     ci) pkgs="$pkgs clang" ;;
     *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;

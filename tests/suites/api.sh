@@ -1,0 +1,86 @@
+#!/bin/sh
+# api.sh - the daemon's integration suite, for tests/run.sh: lint api-spec/openapi.yaml with
+# Redocly CLI, start `$HHOSIM serve` on a free loopback port, run node's test runner over
+# tests/api/*.test.mjs against it (BASE_URL), and print one PASS:/FAIL: line per test.
+# The same tests run against any deployed instance:
+#   cd tests/api && BASE_URL=http://host:8080 node --test
+# (the tests that need the program itself are then skipped).
+set -u
+HHOSIM=${HHOSIM:-build/hhosim}
+api=tests/api
+work=$(mktemp -d)
+pid=
+cleanup() {
+    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
+    rm -rf "$work"
+}
+trap cleanup EXIT
+
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    echo "FAIL: api suite needs node and npm (tools/deps.sh install test)"
+    exit 1
+fi
+# the pinned tools (package-lock.json); reinstalled only when the lock changed
+if [ ! -f $api/node_modules/.package-lock.json ] ||
+    [ $api/package-lock.json -nt $api/node_modules/.package-lock.json ]; then
+    (cd $api && npm ci --no-audit --no-fund --loglevel=error) >"$work/npm.log" 2>&1 || {
+        echo "FAIL: npm ci in $api"
+        cat "$work/npm.log"
+        exit 1
+    }
+fi
+
+export REDOCLY_TELEMETRY=off REDOCLY_SUPPRESS_UPDATE_NOTICE=true NO_UPDATE_NOTIFIER=1
+if (cd $api && npx --no-install redocly lint --config redocly.yaml ../../api-spec/openapi.yaml) \
+    >"$work/lint.log" 2>&1; then
+    echo "PASS: openapi.yaml lints clean (Redocly CLI)"
+else
+    echo "FAIL: openapi.yaml lint"
+    grep -v '[║╔╚]' "$work/lint.log" | tail -40
+fi
+
+"$HHOSIM" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
+pid=$!
+base=
+for _ in $(seq 100); do
+    base=$(sed -n 's/^listening on //p' "$work/out")
+    [ -n "$base" ] && break
+    sleep 0.1
+done
+if [ -z "$base" ]; then
+    echo "FAIL: $HHOSIM serve did not start"
+    cat "$work/log"
+    exit 1
+fi
+
+# TAP to PASS:/FAIL: lines; the per-file wrappers (named by their path) are not tests
+BASE_URL=$base HHOSIM=$HHOSIM node --test --test-reporter=tap $api/*.test.mjs >"$work/tap" 2>&1
+sed -n -e '/\.test\.mjs$/d' \
+    -e 's/^ *ok [0-9]* - \(.*\) # SKIP.*/SKIP: \1/p' \
+    -e 's/^ *ok [0-9]* - \(.*\)/PASS: \1/p' \
+    -e 's/^ *not ok [0-9]* - \(.*\)/FAIL: \1/p' "$work/tap"
+if grep -q '^ *not ok' "$work/tap"; then
+    echo "--- node test output"
+    grep -v '^ *ok ' "$work/tap" | head -150
+fi
+
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+pid=
+if [ "$rc" -eq 0 ]; then
+    echo "PASS: SIGTERM stops the suite's daemon with exit status 0"
+else
+    echo "FAIL: SIGTERM exit status $rc"
+    tail -20 "$work/log"
+fi
+if grep -q 'Z GET /healthz 200 [0-9]* [0-9]*us$' "$work/log"; then
+    echo "PASS: one access-log line per request on stderr"
+else
+    echo "FAIL: no access-log line for GET /healthz"
+fi
+if grep -q 'runtime error\|AddressSanitizer\|LeakSanitizer' "$work/log"; then
+    echo "FAIL: sanitizer report from the daemon"
+    grep -A20 'runtime error\|Sanitizer' "$work/log" | head -60
+fi
+exit 0
