@@ -72,7 +72,7 @@ static void be_decode(jr_ctx *c, json_t *root, be_request *q)
     q->step_kw = 0.1;
     if (!jr_object(c, root, keys) && !json_is_object(root))
         return;
-    req_hho_decode(c, root, &q->hho);
+    req_hho_decode(c, root, &q->hho, false);
     be_decode_grid(c, root, q);
 }
 

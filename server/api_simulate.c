@@ -9,6 +9,7 @@
 #include "req_hho.h"
 #include "req_vehicle.h"
 #include "sim.h"
+#include "sim_hho.h"
 
 #define RADS_TO_RPM (30.0 / 3.14159265358979323846)
 
@@ -18,6 +19,7 @@ typedef struct sim_request {
     req_hho hho;
     hs_sim_opts opts;
     bool time_series;
+    sim_hho_req hq;
 } sim_request;
 
 typedef struct sim_result {
@@ -25,6 +27,7 @@ typedef struct sim_result {
     hs_sim_series series;     /* columns in one block owned by `block`; n = 0 if not asked */
     double *block;
     double *scratch;          /* one column of work space for per-flow arrays */
+    sim_hho_result hho;
 } sim_result;
 
 /* Columns of the series, in answer order: name, member, scale to API units. */
@@ -88,7 +91,8 @@ static void sim_decode_output(jr_ctx *c, json_t *root, sim_request *q)
 
 static void sim_decode(jr_ctx *c, json_t *root, sim_request *q)
 {
-    static const char *const keys[] = {REQ_HHO_KEYS, "vehicle", "cycle", "output", "solver", NULL};
+    static const char *const keys[] = {REQ_HHO_KEYS, SIM_HHO_KEYS, "vehicle", "cycle", "output",
+                                       "solver", NULL};
     q->opts = hs_sim_opts_default();
     q->time_series = true;
     req_hho_defaults(&q->hho);
@@ -97,7 +101,8 @@ static void sim_decode(jr_ctx *c, json_t *root, sim_request *q)
     req_vehicle_decode(c, root, "vehicle", &q->vehicle);
     int max_gear = q->vehicle.n_gears >= 1 ? q->vehicle.n_gears : HS_CYCLE_MAX_GEAR;
     req_cycle_decode(c, root, "cycle", "wltc", max_gear, &q->cycle);
-    req_hho_decode(c, root, &q->hho);
+    req_hho_decode(c, root, &q->hho, true);
+    sim_hho_decode(c, root, &q->hho, &q->hq);
     sim_decode_output(c, root, q);
 }
 
@@ -133,8 +138,11 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
         size_t mark = where ? jr_push_key(c, where) : c->path_len;
         jr_error_diag(c, st, &d, NULL);
         jr_pop(c, mark);
+        return st;
     }
-    return st;
+    return sim_hho_run(c, &q->vehicle, &q->cycle.cycle, &q->opts, &q->hho, &q->hq,
+                       q->time_series ? r->series.t_s : NULL, q->time_series ? r->series.n : 0,
+                       &r->hho);
 }
 
 static void sim_write_warnings(jw *w, unsigned flags)
@@ -209,6 +217,7 @@ static void sim_write_series(jw *w, const sim_request *q, sim_result *r)
         jw_numbers(w, NULL, r->scratch, s->n, 1, 1.0);
     }
     jw_array_end(w);
+    sim_hho_write_on(w, &r->hho);
     jw_object_end(w);
 }
 
@@ -249,8 +258,10 @@ static hs_status sim_write_json(buf *out, const sim_request *q, sim_result *r)
     jw_object_begin(&w, "solver");
     jw_number(&w, "dt_s", q->opts.dt_s);
     jw_object_end(&w);
+    sim_hho_write_inputs(&w, &q->hq);
     jw_object_end(&w);
     sim_write_summary(&w, q, &r->sum);
+    sim_hho_write(&w, &q->hho, &q->hq, &r->hho);
     if (q->time_series)
         sim_write_series(&w, q, r);
     hs_status st = sim_write_break_even(&w, q, &r->sum);
@@ -330,6 +341,7 @@ static hs_status sim_api(const char *body, size_t len, buf *out, jr_ctx *err, bo
         st = err->errors[0].status;
     json_decref(root);
     req_cycle_free(&q.cycle);
+    sim_hho_free(&r.hho);
     free(r.block);
     return st;
 }

@@ -48,10 +48,42 @@ static void req_hho_gas(jr_ctx *c, json_t *gas, req_hho *r)
     jr_pop(c, mark);
 }
 
-void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r)
+/* eta_aux as one number or as the chain {electrolyzer, emg, battery} whose product enters
+ * eq 14 (each default 1, the paper's ideal). */
+static void req_hho_aux(jr_ctx *c, json_t *root, req_hho *r)
 {
-    jr_number(c, root, "eta_ice0", &r->p.eta_ice0, JR_UNIT);
-    jr_number(c, root, "eta_aux", &r->p.eta_aux, JR_UNIT);
+    json_t *a = json_object_get(root, "eta_aux");
+    if (!a || !json_is_object(a)) {
+        jr_number(c, root, "eta_aux", &r->p.eta_aux, JR_UNIT);
+        return;
+    }
+    static const char *const keys[] = {"electrolyzer", "emg", "battery", NULL};
+    size_t mark = jr_push_key(c, "eta_aux");
+    double e = 1.0, m = 1.0, b = 1.0;
+    if (jr_object(c, a, keys) && jr_number(c, a, "electrolyzer", &e, JR_UNIT) &
+                                     jr_number(c, a, "emg", &m, JR_UNIT) &
+                                     jr_number(c, a, "battery", &b, JR_UNIT)) {
+        r->aux_chain = true;
+        r->aux_electrolyzer = e;
+        r->aux_emg = m;
+        r->aux_battery = b;
+        r->p.eta_aux = e * m * b;
+    }
+    jr_pop(c, mark);
+}
+
+void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r, bool allow_model)
+{
+    json_t *e0 = json_object_get(root, "eta_ice0");
+    if (allow_model && e0 && json_is_string(e0)) {
+        if (strcmp(json_string_value(e0), "model") == 0)
+            r->eta0_model = true;
+        else
+            jr_error_at(c, HS_E_INVALID, "eta_ice0", "must be a number in (0, 1] or \"model\"");
+    } else {
+        jr_number(c, root, "eta_ice0", &r->p.eta_ice0, JR_UNIT);
+    }
+    req_hho_aux(c, root, r);
     double hhv = r->p.hhv_h2 * 1e-6, lhv = r->p.lhv_h2 * 1e-6;
     bool hv_ok = jr_number(c, root, "hhv_mj_kg", &hhv, heating_value);
     hv_ok &= jr_number(c, root, "lhv_mj_kg", &lhv, heating_value);
@@ -83,10 +115,22 @@ void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r)
 
 void req_hho_write_inputs(jw *w, const req_hho *r)
 {
-    jw_number(w, "eta_ice0", r->p.eta_ice0);
+    if (r->eta0_model)
+        jw_string(w, "eta_ice0", "model");
+    else
+        jw_number(w, "eta_ice0", r->p.eta_ice0);
     jw_numbers(w, "hho_flows_lpm", r->flows_lpm, r->nflows, 1, 1.0);
     jw_number(w, "reference_gain_pct", r->reference_gain_pct);
-    jw_number(w, "eta_aux", r->p.eta_aux);
+    if (r->aux_chain) {
+        jw_object_begin(w, "eta_aux");
+        jw_number(w, "electrolyzer", r->aux_electrolyzer);
+        jw_number(w, "emg", r->aux_emg);
+        jw_number(w, "battery", r->aux_battery);
+        jw_number(w, "product", r->p.eta_aux);
+        jw_object_end(w);
+    } else {
+        jw_number(w, "eta_aux", r->p.eta_aux);
+    }
     jw_number(w, "hhv_mj_kg", r->p.hhv_h2 * 1e-6);
     jw_number(w, "lhv_mj_kg", r->p.lhv_h2 * 1e-6);
     jw_number(w, "gamma_kg_s_per_lpm", r->p.gamma);

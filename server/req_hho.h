@@ -27,14 +27,18 @@ typedef struct req_hho {
     size_t nflows;
     double reference_gain_pct;
     bool gas_given;                 /* gamma came from "gas" by eq 4 */
+    bool eta0_model;                /* "eta_ice0": "model" (simulate only) */
+    bool aux_chain;                 /* eta_aux given as {electrolyzer, emg, battery} */
+    double aux_electrolyzer, aux_emg, aux_battery;
     double gas_pressure_pa, gas_temperature_k, gas_molar_mass_kg_mol;
 } req_hho;
 
 /* The paper's defaults: flows 1, 5, 30 l/min, reference gain 6 %, hs_hho_params_paper(). */
 void req_hho_defaults(req_hho *r);
 
-/* Read the REQ_HHO_KEYS members of root (an object) over the defaults; errors go to c. */
-void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r);
+/* Read the REQ_HHO_KEYS members of root (an object) over the defaults; errors go to c.
+ * allow_model: accept "eta_ice0": "model" (the engine model's own BTE, simulate only). */
+void req_hho_decode(jr_ctx *c, json_t *root, req_hho *r, bool allow_model);
 
 /* Write the members of r into the current JSON object (the "inputs" echo). */
 void req_hho_write_inputs(jw *w, const req_hho *r);

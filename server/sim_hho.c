@@ -1,0 +1,281 @@
+/* sim_hho.c - the HHO strategies of a simulate request: decode, run, encode (sim_hho.h). */
+#include "sim_hho.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const jr_range gain_range = {HS_GAIN_MIN_PCT, HS_GAIN_MAX_PCT, false, false};
+static const jr_range power_range = {0.0, 1e4, false, false};      /* kW */
+static const jr_range flow_range = {0.0, REQ_HHO_MAX_FLOW_LPM, false, false};
+static const jr_range flow_pos = {0.0, REQ_HHO_MAX_FLOW_LPM, true, false};
+
+/* "gain_pct" of a power x flow table: one row (array of np gains) per flow. */
+static void gain_rows(jr_ctx *c, json_t *rows, hs_gain_model *g)
+{
+    size_t mark = jr_push_key(c, "gain_pct");
+    if (!json_is_array(rows) || json_array_size(rows) != g->nf) {
+        jr_error_at(c, HS_E_INVALID, NULL,
+                    "must be an array of %zu rows (one per flow_lpm), each of %zu gains", g->nf,
+                    g->np);
+        jr_pop(c, mark);
+        return;
+    }
+    for (size_t f = 0; f < g->nf; f++) {
+        json_t *row = json_array_get(rows, f);
+        size_t m2 = jr_push_index(c, f);
+        if (!json_is_array(row) || json_array_size(row) != g->np)
+            jr_error_at(c, HS_E_INVALID, NULL, "must be an array of %zu gains (one per power_kw)",
+                        g->np);
+        else
+            for (size_t i = 0; i < g->np; i++) {
+                char idx[24];
+                snprintf(idx, sizeof idx, "%zu", i);
+                jr_number_value(c, json_array_get(row, i), idx, &g->gain_pct[f * g->np + i],
+                                gain_range);
+            }
+        jr_pop(c, m2);
+    }
+    jr_pop(c, mark);
+}
+
+static void decode_gain(jr_ctx *c, json_t *jg, hs_gain_model *g)
+{
+    static const char *const keys[] = {"constant_pct", "power_kw", "flow_lpm", "gain_pct", NULL};
+    size_t mark = jr_push_key(c, "bte_gain");
+    if (!jr_object(c, jg, keys)) {
+        jr_pop(c, mark);
+        return;
+    }
+    json_t *cp = json_object_get(jg, "constant_pct");
+    if (cp) {
+        if (json_object_size(jg) > 1)
+            jr_error_at(c, HS_E_INVALID, "constant_pct", "must not be given with a table");
+        g->kind = HS_GAIN_CONSTANT;
+        jr_number(c, jg, "constant_pct", &g->constant_pct, gain_range);
+        jr_pop(c, mark);
+        return;
+    }
+    double *pk = NULL, *fl = NULL, *gp = NULL;
+    size_t np = 0, nf = 0, ng = 0;
+    if (!json_object_get(jg, "power_kw"))
+        jr_error_at(c, HS_E_INVALID, "power_kw", "is required (or give constant_pct)");
+    if (!json_object_get(jg, "gain_pct"))
+        jr_error_at(c, HS_E_INVALID, "gain_pct", "is required (or give constant_pct)");
+    jr_numbers(c, jg, "power_kw", &pk, &np, 1, HS_GAIN_MAX_POWER, power_range);
+    if (pk) {
+        g->np = np;
+        for (size_t i = 0; i < np; i++)
+            g->power_w[i] = pk[i] * 1e3;
+    }
+    if (json_object_get(jg, "flow_lpm")) {
+        jr_numbers(c, jg, "flow_lpm", &fl, &nf, 1, HS_GAIN_MAX_FLOW, flow_range);
+        if (fl && pk) {
+            g->kind = HS_GAIN_POWER_FLOW;
+            g->nf = nf;
+            memcpy(g->flow_lpm, fl, nf * sizeof *fl);
+            gain_rows(c, json_object_get(jg, "gain_pct"), g);
+        }
+    } else if (pk && jr_numbers(c, jg, "gain_pct", &gp, &ng, np, np, gain_range) && gp) {
+        g->kind = HS_GAIN_POWER;
+        memcpy(g->gain_pct, gp, ng * sizeof *gp);
+    }
+    if (c->nerrors == 0) {
+        hs_diag d = {0};
+        if (hs_gain_check(g, &d) != HS_OK) {
+            static const char *const map[] = {"power_w", "power_kw", NULL};
+            jr_error_diag(c, HS_E_INVALID, &d, map);
+        }
+    }
+    free(pk);
+    free(fl);
+    free(gp);
+    jr_pop(c, mark);
+}
+
+void sim_hho_decode(jr_ctx *c, json_t *root, const req_hho *h, sim_hho_req *q)
+{
+    memset(q, 0, sizeof q[0]);
+    q->gain = hs_gain_paper();
+    q->gain.constant_pct = h->reference_gain_pct;
+    q->best_lo_lpm = 0.1;   /* l/min: a tenth of the paper's smallest flow ... */
+    q->best_hi_lpm = 30.0;  /* ... up to its largest */
+    json_t *jg = json_object_get(root, "bte_gain");
+    if (jg && !json_is_null(jg))
+        decode_gain(c, jg, &q->gain);
+    jr_bool(c, root, "coupled", &q->coupled);
+    double *r = NULL;
+    size_t n = 0;
+    if (jr_numbers(c, root, "best_flow_range_lpm", &r, &n, 2, 2, flow_pos) && r) {
+        if (!(r[1] > r[0]))
+            jr_error_at(c, HS_E_INVALID, "best_flow_range_lpm", "must be [low, high] with low < high");
+        q->best_lo_lpm = r[0];
+        q->best_hi_lpm = r[1];
+    }
+    free(r);
+}
+
+/* Lowest power at which smart switches on: eq 14 inverted for a constant gain; a scan in
+ * 10 W steps up to 500 kW for a table (gains need not be monotonic). NaN if never. */
+static double crossover_of(const hs_hho_params *p, const hs_gain_model *g, double flow)
+{
+    double h2 = hs_hho_h2_flow(p, flow);
+    if (g->kind == HS_GAIN_CONSTANT) {
+        double x = hs_hho_crossover_power(p, h2, g->constant_pct);
+        return isfinite(x) ? x : NAN;
+    }
+    for (double pw = 10.0; pw <= 5e5; pw += 10.0)
+        if (hs_gain_at(g, pw, flow) > hs_hho_breakeven_gain_pct(p, pw, h2))
+            return pw;
+    return NAN;
+}
+
+hs_status sim_hho_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc, const hs_sim_opts *o,
+                      const req_hho *h, const sim_hho_req *q, const double *out_t_s,
+                      size_t npoints, sim_hho_result *r)
+{
+    memset(r, 0, sizeof *r);
+    hs_sim_opts per_step = *o;
+    per_step.interval_s = o->dt_s;
+    size_t n = hs_sim_output_points(cyc, &per_step);
+    if (n - 1 > SIM_HHO_MAX_STEPS) {
+        jr_error_at(c, HS_E_LIMIT, "solver", "dt_s gives %zu steps over this cycle; at most %d",
+                    n - 1, SIM_HHO_MAX_STEPS);
+        return HS_E_LIMIT;
+    }
+    double *block = malloc(3 * n * sizeof(double));
+    unsigned char *on = malloc(n);
+    r->on_series = npoints ? malloc(h->nflows * npoints * sizeof(double)) : NULL;
+    if (!block || !on || (npoints && !r->on_series)) {
+        free(block);
+        free(on);
+        jr_error_at(c, HS_E_NOMEM, NULL, "out of memory");
+        return HS_E_NOMEM;
+    }
+    hs_sim_series s = {0};
+    s.capacity = n;
+    s.engine_power_w = block;
+    s.fuel_kg_s = block + n;
+    s.bte = block + 2 * n;
+    hs_sim_summary sum;
+    hs_diag d = {0};
+    hs_status st = hs_sim_run(v, cyc, &per_step, &s, &sum, &d);
+    if (st != HS_OK) {
+        jr_error_diag(c, st, &d, NULL);
+    } else {
+        hs_hho_trace tr = {s.n, o->dt_s, s.engine_power_w, s.fuel_kg_s, s.bte};
+        hs_eta0_source src = h->eta0_model ? HS_ETA0_MODEL : HS_ETA0_CONSTANT;
+        r->plain_fuel_kg = sum.fuel_kg;
+        r->npoints = npoints;
+        r->nflows = h->nflows;
+        hs_hho_evaluate(&h->p, src, &q->gain, h->flows_lpm[0], HS_STRAT_OFF, &tr, &r->baseline,
+                        NULL);
+        for (size_t f = 0; f < h->nflows; f++) {
+            sim_hho_flow *fl = &r->flows[f];
+            fl->flow_lpm = h->flows_lpm[f];
+            fl->crossover_w = crossover_of(&h->p, &q->gain, fl->flow_lpm);
+            hs_hho_evaluate(&h->p, src, &q->gain, fl->flow_lpm, HS_STRAT_ALWAYS, &tr, &fl->always,
+                            NULL);
+            hs_hho_evaluate(&h->p, src, &q->gain, fl->flow_lpm, HS_STRAT_SMART, &tr, &fl->smart, on);
+            /* the step nearest each output time, as the series itself is sampled */
+            for (size_t j = 0; j < npoints; j++) {
+                double kk = (out_t_s[j] - cyc->t_s[0]) / o->dt_s;
+                size_t k = kk <= 0.0 ? 0 : (size_t)llround(kk);
+                r->on_series[f * npoints + j] = on[k < s.n ? k : s.n - 1];
+            }
+        }
+        hs_hho_best_flow(&h->p, src, &q->gain, &tr, q->best_lo_lpm, q->best_hi_lpm, &r->best_lpm,
+                         &r->best_saving_kg);
+    }
+    free(block);
+    free(on);
+    return st;
+}
+
+void sim_hho_write_inputs(jw *w, const sim_hho_req *q)
+{
+    const hs_gain_model *g = &q->gain;
+    jw_object_begin(w, "bte_gain");
+    if (g->kind == HS_GAIN_CONSTANT) {
+        jw_number(w, "constant_pct", g->constant_pct);
+    } else {
+        jw_numbers(w, "power_kw", g->power_w, g->np, 1, 1e-3);
+        if (g->kind == HS_GAIN_POWER_FLOW) {
+            jw_numbers(w, "flow_lpm", g->flow_lpm, g->nf, 1, 1.0);
+            jw_array_begin(w, "gain_pct");
+            for (size_t f = 0; f < g->nf; f++)
+                jw_numbers(w, NULL, g->gain_pct + f * g->np, g->np, 1, 1.0);
+            jw_array_end(w);
+        } else {
+            jw_numbers(w, "gain_pct", g->gain_pct, g->np, 1, 1.0);
+        }
+    }
+    jw_object_end(w);
+    jw_bool(w, "coupled", q->coupled);
+    double range[2] = {q->best_lo_lpm, q->best_hi_lpm};
+    jw_numbers(w, "best_flow_range_lpm", range, 2, 1, 1.0);
+}
+
+static void write_outcome(jw *w, const char *key, const hs_hho_outcome *o, double base_kg)
+{
+    double saving = base_kg - o->fuel_kg;
+    jw_object_begin(w, key);
+    jw_number(w, "fuel_g", o->fuel_kg * 1e3);
+    jw_number(w, "fuel_saving_g", saving * 1e3);
+    jw_number(w, "fuel_saving_pct", base_kg > 0.0 ? 100.0 * saving / base_kg : NAN);
+    jw_number(w, "on_time_share", o->duration_s > 0.0 ? o->on_time_s / o->duration_s : 0.0);
+    jw_number(w, "on_energy_share",
+              o->positive_energy_j > 0.0 ? o->on_energy_j / o->positive_energy_j : 0.0);
+    jw_number(w, "h2_g", o->h2_kg * 1e3);
+    jw_number(w, "electric_kwh", o->aux_energy_j / 3.6e6);
+    jw_object_end(w);
+}
+
+void sim_hho_write(jw *w, const req_hho *h, const sim_hho_req *q, const sim_hho_result *r)
+{
+    double base = r->baseline.fuel_kg;
+    jw_object_begin(w, "hho");
+    jw_string(w, "eta_ice0_source", h->eta0_model ? "model" : "constant");
+    jw_number(w, "baseline_fuel_g", base * 1e3);
+    jw_number(w, "model_fuel_g", r->plain_fuel_kg * 1e3);
+    jw_array_begin(w, "flows");
+    for (size_t f = 0; f < r->nflows; f++) {
+        const sim_hho_flow *fl = &r->flows[f];
+        jw_object_begin(w, NULL);
+        jw_number(w, "flow_lpm", fl->flow_lpm);
+        jw_number(w, "crossover_power_kw", fl->crossover_w * 1e-3);
+        write_outcome(w, "always", &fl->always, base);
+        write_outcome(w, "smart", &fl->smart, base);
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+    jw_object_begin(w, "best_flow");
+    jw_number(w, "flow_lpm", r->best_lpm);
+    jw_number(w, "fuel_saving_g", r->best_saving_kg * 1e3);
+    jw_number(w, "fuel_saving_pct", base > 0.0 ? 100.0 * r->best_saving_kg / base : NAN);
+    double range[2] = {q->best_lo_lpm, q->best_hi_lpm};
+    jw_numbers(w, "range_lpm", range, 2, 1, 1.0);
+    jw_object_end(w);
+    jw_array_begin(w, "warnings");
+    if (!hs_gain_depends_on_flow(&q->gain))
+        jw_string(w, NULL,
+                  "best_flow: the BTE gain does not depend on the HHO flow, so the cost grows with "
+                  "the flow and the benefit does not: the best flow is the smallest of the range");
+    jw_array_end(w);
+    jw_object_end(w);
+}
+
+void sim_hho_write_on(jw *w, const sim_hho_result *r)
+{
+    jw_array_begin(w, "hho_on");
+    for (size_t f = 0; f < r->nflows && r->on_series; f++)
+        jw_numbers(w, NULL, r->on_series + f * r->npoints, r->npoints, 1, 1.0);
+    jw_array_end(w);
+}
+
+void sim_hho_free(sim_hho_result *r)
+{
+    free(r->on_series);
+    r->on_series = NULL;
+}

@@ -1,0 +1,71 @@
+/*
+ * sim_hho.h - the HHO answer of a simulate request (issue 5): the BTE-gain model of the
+ * request, the per-step trace of the run, the strategies (off, always, smart) per flow, the
+ * best flow and the coupled re-run, and their encoding under "hho".
+ */
+#ifndef HS_SIM_HHO_H
+#define HS_SIM_HHO_H
+
+#include <jansson.h>
+#include <stdbool.h>
+
+#include "hho_strategy.h"
+#include "json_read.h"
+#include "json_write.h"
+#include "req_hho.h"
+#include "sim.h"
+
+/* Root keys this module reads. */
+#define SIM_HHO_KEYS "bte_gain", "coupled", "best_flow_range_lpm"
+
+/* Most integration steps a simulate request may take (compute and memory budget: the
+ * per-step trace holds 3 doubles a step). 24 h of driving at 0.05 s. */
+#define SIM_HHO_MAX_STEPS 2000000
+
+typedef struct sim_hho_req {
+    hs_gain_model gain;
+    bool coupled;
+    double best_lo_lpm, best_hi_lpm;   /* best-flow search range */
+} sim_hho_req;
+
+typedef struct sim_hho_flow {
+    double flow_lpm;
+    double crossover_w;             /* NaN when the gain never beats break-even */
+    hs_hho_outcome always, smart;
+    hs_hho_outcome coupled_always, coupled_smart;   /* when coupled */
+    double coupled_fuel_off_kg;
+} sim_hho_flow;
+
+typedef struct sim_hho_result {
+    hs_hho_outcome baseline;
+    sim_hho_flow flows[REQ_HHO_MAX_FLOWS];
+    size_t nflows;
+    double best_lpm, best_saving_kg;
+    double plain_fuel_kg;           /* the forward model's own cycle fuel (no HHO) */
+    double *on_series;              /* owned: nflows x npoints, smart on/off at the output times */
+    size_t npoints;
+} sim_hho_result;
+
+/* Decode SIM_HHO_KEYS of root; the gain defaults to a constant reference_gain_pct. */
+void sim_hho_decode(jr_ctx *c, json_t *root, const req_hho *h, sim_hho_req *q);
+
+/* Run the per-step trace of (v, cyc, o), evaluate every flow and strategy, search the best
+ * flow, and (when asked) the coupled runs. out_t_s/npoints: the output series' times, for
+ * the 1 Hz hho_on arrays (NULL/0: none). Errors go to c. */
+hs_status sim_hho_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc, const hs_sim_opts *o,
+                      const req_hho *h, const sim_hho_req *q, const double *out_t_s,
+                      size_t npoints, sim_hho_result *r);
+
+/* Echo the request's gain model and options into the current "inputs" object. */
+void sim_hho_write_inputs(jw *w, const sim_hho_req *q);
+
+/* Write the "hho" object of the answer. */
+void sim_hho_write(jw *w, const req_hho *h, const sim_hho_req *q, const sim_hho_result *r);
+
+/* Write the time_series member "hho_on": one array per flow (smart strategy). */
+void sim_hho_write_on(jw *w, const sim_hho_result *r);
+
+/* Release what sim_hho_run allocated. */
+void sim_hho_free(sim_hho_result *r);
+
+#endif
