@@ -14,7 +14,7 @@ for g in $groups; do
     build) pkgs="$pkgs gcc make pkg-config libjansson-dev libmicrohttpd-dev" ;;
     # nodejs (with npm): the API suite (tests/api, tests/suites/api.sh); Debian's own nodejs
     # needs its separate npm package too
-    test) pkgs="$pkgs libcmocka-dev curl nodejs" ;;
+    test) pkgs="$pkgs libcmocka-dev curl nodejs jq" ;;
     bench) pkgs="$pkgs wrk" ;;
     ci) pkgs="$pkgs clang" ;;
     *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;

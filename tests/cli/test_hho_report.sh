@@ -1,0 +1,15 @@
+#!/bin/sh
+# test_hho_report.sh - the README's HHO answer is produced by tools/hho_report.sh; check it
+# runs and that its rows say what the paper's Section 4 implies (30 l/min never pays off at
+# a 6 % gain, smart never loses fuel), so the README table cannot silently rot.
+set -u
+H=${HHOSIM:-build/hhosim}
+out=$(sh tools/hho_report.sh "$H" 2>&1) || { echo "FAIL: report runs ($out)"; exit 0; }
+echo "PASS: report runs"
+rows=$(printf '%s\n' "$out" | grep -c '^| \(nedc\|wltc\) | \(ideal\|realistic\), ')
+[ "$rows" -eq 12 ] && echo "PASS: 2 cycles x 2 chains x 3 flows" || echo "FAIL: rows = $rows"
+printf '%s\n' "$out" | grep '^| [a-z]* | ideal, 1.0 | 30 |' | grep -q '| 0 (0) | 0 % |' &&
+    echo "PASS: 30 l/min smart never on (ideal chain)" || echo "FAIL: 30 l/min smart never on"
+printf '%s\n' "$out" | grep '^| \(nedc\|wltc\) | ' | awk -F'|' '{ split($7, s, " "); if (s[1] + 0 < 0) bad = 1 } END { exit bad }' &&
+    echo "PASS: smart never negative" || echo "FAIL: smart never negative"
+exit 0
