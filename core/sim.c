@@ -47,7 +47,7 @@ enum { CL_OPEN = 0, CL_SLIP = 1, CL_LOCK = 2 };
 
 hs_sim_opts hs_sim_opts_default(void)
 {
-    hs_sim_opts o = {HS_SIM_DT_DEFAULT, 1.0, NULL, 0.0};
+    hs_sim_opts o = {HS_SIM_DT_DEFAULT, 1.0, NULL, 0.0, NULL, NULL};
     return o;
 }
 
@@ -493,6 +493,16 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         double w_mid = 0.5 * (w + w1), v_mid = 0.5 * (vs + v1);
         double fuel = t_e > t_min ? hs_engine_fuel(&x.eng, w_mid, t_e, p_pump) : 0.0;
         double p_u = t_e * w_mid;
+        if (o->step_hook) {
+            /* HHO in the loop: the hook may burn less diesel now and load the alternator
+             * more from the next step on (an explicit coupling: no algebraic loop). */
+            double before = x.p_el - v->electrical_load_w, extra = before;
+            fuel = o->step_hook(o->step_ctx, t1, h, p_u, fuel, &extra);
+            if (!(fuel >= 0.0))
+                fuel = 0.0;
+            if (extra != before)   /* untouched: keep x.p_el bit for bit (HHO off = plain) */
+                x.p_el = v->electrical_load_w + (extra > 0.0 ? extra : 0.0);
+        }
 
         /* energy ledger */
         s.crank_work_j += p_u * h;

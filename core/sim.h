@@ -25,6 +25,13 @@
 /* Largest number of steps one run may take (work limit: a 24 h cycle at 8.6 ms steps). */
 #define HS_SIM_MAX_STEPS 10000000UL
 
+/* A per-step hook (HHO in the loop, per-step traces): called once per step with its end
+ * time t_s, its length h_s, the engine's brake power p_u_w (W) and the engine model's fuel
+ * flow fuel_kg_s; returns the fuel flow actually burnt in that step, and may change
+ * *extra_electrical_w (on entry: the value in force) to take effect from the next step. */
+typedef double (*hs_sim_step_hook)(void *ctx, double t_s, double h_s, double p_u_w,
+                                   double fuel_kg_s, double *extra_electrical_w);
+
 typedef struct hs_sim_opts {
     double dt_s;               /* integration step, [HS_SIM_DT_MIN, HS_SIM_DT_MAX] */
     double interval_s;         /* output sampling interval, >= dt_s; series points at
@@ -33,9 +40,11 @@ typedef struct hs_sim_opts {
                                   0 = neutral/clutch open), or NULL: then the cycle's gear
                                   array, else the vehicle's engine-speed rule */
     double extra_electrical_w; /* added constant electrical load (e.g. electrolyzer), >= 0 */
+    hs_sim_step_hook step_hook; /* NULL = none; the hook must not return NaN or < 0 */
+    void *step_ctx;             /* passed to step_hook; owned by the caller */
 } hs_sim_opts;
 
-/* dt_s = HS_SIM_DT_DEFAULT, interval_s = 1, gear = NULL, extra_electrical_w = 0. */
+/* dt_s = HS_SIM_DT_DEFAULT, interval_s = 1, gear = NULL, extra_electrical_w = 0, no hook. */
 hs_sim_opts hs_sim_opts_default(void);
 
 /* Points the series of this cycle will hold: floor(duration / interval + 1e-9) + 1. */

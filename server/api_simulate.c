@@ -128,9 +128,13 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
             *col_ptr(&r->series, i) = r->block + i * np;
         r->scratch = r->block + NCOLS * np;
     }
+    hs_sim_opts o = q->opts;
+    hs_status st = sim_hho_attach(c, &q->cycle.cycle, &o, &r->hho);
+    if (st != HS_OK)
+        return st;
     hs_diag d = {0};
-    hs_status st = hs_sim_run(&q->vehicle, &q->cycle.cycle, &q->opts,
-                              q->time_series ? &r->series : NULL, &r->sum, &d);
+    st = hs_sim_run(&q->vehicle, &q->cycle.cycle, &o, q->time_series ? &r->series : NULL,
+                    &r->sum, &d);
     if (st != HS_OK) {
         /* option names of the core -> where they sit in the request */
         const char *where = d.field && strcmp(d.field, "dt_s") == 0 ? "solver"
@@ -140,9 +144,9 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
         jr_pop(c, mark);
         return st;
     }
-    return sim_hho_run(c, &q->vehicle, &q->cycle.cycle, &q->opts, &q->hho, &q->hq,
-                       q->time_series ? r->series.t_s : NULL, q->time_series ? r->series.n : 0,
-                       &r->hho);
+    return sim_hho_analyse(c, &q->vehicle, &q->cycle.cycle, &q->opts, &q->hho, &q->hq, &r->sum,
+                           q->time_series ? r->series.t_s : NULL,
+                           q->time_series ? r->series.n : 0, &r->hho);
 }
 
 static void sim_write_warnings(jw *w, unsigned flags)

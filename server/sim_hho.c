@@ -131,65 +131,103 @@ static double crossover_of(const hs_hho_params *p, const hs_gain_model *g, doubl
     return NAN;
 }
 
-hs_status sim_hho_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc, const hs_sim_opts *o,
-                      const req_hho *h, const sim_hho_req *q, const double *out_t_s,
-                      size_t npoints, sim_hho_result *r)
+hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho_result *r)
 {
     memset(r, 0, sizeof *r);
     hs_sim_opts per_step = *o;
     per_step.interval_s = o->dt_s;
-    size_t n = hs_sim_output_points(cyc, &per_step);
-    if (n - 1 > SIM_HHO_MAX_STEPS) {
+    size_t cap = hs_sim_output_points(cyc, &per_step) + 1;   /* + a shorter last step */
+    if (cap - 2 > SIM_HHO_MAX_STEPS) {
         jr_error_at(c, HS_E_LIMIT, "solver", "dt_s gives %zu steps over this cycle; at most %d",
-                    n - 1, SIM_HHO_MAX_STEPS);
+                    cap - 2, SIM_HHO_MAX_STEPS);
         return HS_E_LIMIT;
     }
-    double *block = malloc(3 * n * sizeof(double));
-    unsigned char *on = malloc(n);
+    r->trace = malloc(3 * cap * sizeof(double));
+    if (!r->trace) {
+        jr_error_at(c, HS_E_NOMEM, NULL, "out of memory");
+        return HS_E_NOMEM;
+    }
+    hs_hho_recorder_init(&r->rec, r->trace, r->trace + cap, r->trace + 2 * cap, cap, 0.0);
+    o->step_hook = hs_hho_recorder_step;
+    o->step_ctx = &r->rec;
+    return HS_OK;
+}
+
+/* One coupled run of strategy s at flow f; errors go to c. */
+static hs_status coupled_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
+                             const hs_sim_opts *o, const req_hho *h, const sim_hho_req *q,
+                             double flow, hs_strategy s, hs_hho_outcome *out, hs_sim_summary *sum)
+{
+    hs_hho_loop loop;
+    hs_hho_params p = h->p;
+    p.lhv_fuel = v->fuel_lhv_j_kg;
+    hs_hho_loop_init(&loop, &p, &q->gain, flow, s, h->eta0_model ? HS_ETA0_MODEL : HS_ETA0_CONSTANT,
+                     v->alternator_eff, v->fuel_lhv_j_kg, o->extra_electrical_w);
+    hs_sim_opts oc = *o;
+    oc.step_hook = hs_hho_loop_step;
+    oc.step_ctx = &loop;
+    hs_diag d = {0};
+    hs_status st = hs_sim_run(v, cyc, &oc, NULL, sum, &d);
+    if (st != HS_OK)
+        jr_error_diag(c, st, &d, NULL);
+    *out = loop.out;
+    return st;
+}
+
+hs_status sim_hho_analyse(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
+                          const hs_sim_opts *o, const req_hho *h, const sim_hho_req *q,
+                          const hs_sim_summary *plain, const double *out_t_s, size_t npoints,
+                          sim_hho_result *r)
+{
+    size_t n = r->rec.n;
+    unsigned char *on = malloc(n ? n : 1);
     r->on_series = npoints ? malloc(h->nflows * npoints * sizeof(double)) : NULL;
-    if (!block || !on || (npoints && !r->on_series)) {
-        free(block);
+    if (!on || (npoints && !r->on_series)) {
         free(on);
         jr_error_at(c, HS_E_NOMEM, NULL, "out of memory");
         return HS_E_NOMEM;
     }
-    hs_sim_series s = {0};
-    s.capacity = n;
-    s.engine_power_w = block;
-    s.fuel_kg_s = block + n;
-    s.bte = block + 2 * n;
-    hs_sim_summary sum;
-    hs_diag d = {0};
-    hs_status st = hs_sim_run(v, cyc, &per_step, &s, &sum, &d);
-    if (st != HS_OK) {
-        jr_error_diag(c, st, &d, NULL);
-    } else {
-        hs_hho_trace tr = {s.n, o->dt_s, s.engine_power_w, s.fuel_kg_s, s.bte};
-        hs_eta0_source src = h->eta0_model ? HS_ETA0_MODEL : HS_ETA0_CONSTANT;
-        r->plain_fuel_kg = sum.fuel_kg;
-        r->npoints = npoints;
-        r->nflows = h->nflows;
-        hs_hho_evaluate(&h->p, src, &q->gain, h->flows_lpm[0], HS_STRAT_OFF, &tr, &r->baseline,
-                        NULL);
-        for (size_t f = 0; f < h->nflows; f++) {
-            sim_hho_flow *fl = &r->flows[f];
-            fl->flow_lpm = h->flows_lpm[f];
-            fl->crossover_w = crossover_of(&h->p, &q->gain, fl->flow_lpm);
-            hs_hho_evaluate(&h->p, src, &q->gain, fl->flow_lpm, HS_STRAT_ALWAYS, &tr, &fl->always,
-                            NULL);
-            hs_hho_evaluate(&h->p, src, &q->gain, fl->flow_lpm, HS_STRAT_SMART, &tr, &fl->smart, on);
-            /* the step nearest each output time, as the series itself is sampled */
-            for (size_t j = 0; j < npoints; j++) {
-                double kk = (out_t_s[j] - cyc->t_s[0]) / o->dt_s;
-                size_t k = kk <= 0.0 ? 0 : (size_t)llround(kk);
-                r->on_series[f * npoints + j] = on[k < s.n ? k : s.n - 1];
-            }
+    hs_hho_params p = h->p;
+    p.lhv_fuel = v->fuel_lhv_j_kg;   /* eqs 9-10 with the vehicle's own fuel */
+    hs_hho_trace tr = {n, o->dt_s, r->rec.p_u_w, r->rec.fuel_kg_s, r->rec.bte};
+    for (size_t k = 1; k < n; k++)   /* the recorder saw the model's fuel: its BTE needs LHV */
+        r->rec.bte[k] = tr.p_u_w[k] > 0.0 && tr.fuel_kg_s[k] > 0.0
+                            ? tr.p_u_w[k] / (tr.fuel_kg_s[k] * p.lhv_fuel) : 0.0;
+    hs_eta0_source src = h->eta0_model ? HS_ETA0_MODEL : HS_ETA0_CONSTANT;
+    r->plain_fuel_kg = plain->fuel_kg;
+    r->npoints = npoints;
+    r->nflows = h->nflows;
+    hs_hho_evaluate(&p, src, &q->gain, h->flows_lpm[0], HS_STRAT_OFF, &tr, &r->baseline, NULL);
+    for (size_t f = 0; f < h->nflows; f++) {
+        sim_hho_flow *fl = &r->flows[f];
+        fl->flow_lpm = h->flows_lpm[f];
+        fl->crossover_w = crossover_of(&p, &q->gain, fl->flow_lpm);
+        hs_hho_evaluate(&p, src, &q->gain, fl->flow_lpm, HS_STRAT_ALWAYS, &tr, &fl->always, NULL);
+        hs_hho_evaluate(&p, src, &q->gain, fl->flow_lpm, HS_STRAT_SMART, &tr, &fl->smart, on);
+        /* the step nearest each output time, as the series itself is sampled */
+        for (size_t j = 0; j < npoints; j++) {
+            double kk = (out_t_s[j] - cyc->t_s[0]) / o->dt_s;
+            size_t k = kk <= 0.0 ? 0 : (size_t)llround(kk);
+            r->on_series[f * npoints + j] = on[k < n ? k : n - 1];
         }
-        hs_hho_best_flow(&h->p, src, &q->gain, &tr, q->best_lo_lpm, q->best_hi_lpm, &r->best_lpm,
-                         &r->best_saving_kg);
     }
-    free(block);
     free(on);
+    hs_hho_best_flow(&p, src, &q->gain, &tr, q->best_lo_lpm, q->best_hi_lpm, &r->best_lpm,
+                     &r->best_saving_kg);
+    if (!q->coupled)
+        return HS_OK;
+    hs_hho_outcome off;
+    hs_sim_summary sum;
+    hs_status st = coupled_run(c, v, cyc, o, h, q, h->flows_lpm[0], HS_STRAT_OFF, &off, &sum);
+    r->coupled_off_fuel_kg = sum.fuel_kg;
+    for (size_t f = 0; st == HS_OK && f < h->nflows; f++) {
+        sim_hho_flow *fl = &r->flows[f];
+        st = coupled_run(c, v, cyc, o, h, q, fl->flow_lpm, HS_STRAT_ALWAYS, &fl->coupled_always,
+                         &fl->coupled_always_sum);
+        if (st == HS_OK)
+            st = coupled_run(c, v, cyc, o, h, q, fl->flow_lpm, HS_STRAT_SMART, &fl->coupled_smart,
+                             &fl->coupled_smart_sum);
+    }
     return st;
 }
 
@@ -257,6 +295,26 @@ void sim_hho_write(jw *w, const req_hho *h, const sim_hho_req *q, const sim_hho_
     double range[2] = {q->best_lo_lpm, q->best_hi_lpm};
     jw_numbers(w, "range_lpm", range, 2, 1, 1.0);
     jw_object_end(w);
+    if (q->coupled) {
+        /* beside the quasi-static figures: the same strategies with HHO inside the model */
+        double pb = r->plain_fuel_kg;
+        jw_object_begin(w, "coupled");
+        jw_number(w, "baseline_fuel_g", pb * 1e3);
+        jw_number(w, "off_fuel_g", r->coupled_off_fuel_kg * 1e3);
+        jw_array_begin(w, "flows");
+        for (size_t f = 0; f < r->nflows; f++) {
+            const sim_hho_flow *fl = &r->flows[f];
+            jw_object_begin(w, NULL);
+            jw_number(w, "flow_lpm", fl->flow_lpm);
+            write_outcome(w, "always", &fl->coupled_always, pb);
+            write_outcome(w, "smart", &fl->coupled_smart, pb);
+            jw_number(w, "always_speed_rms_error_kmh",
+                      fl->coupled_always_sum.speed_rms_error_ms * HS_KMH_PER_MS);
+            jw_object_end(w);
+        }
+        jw_array_end(w);
+        jw_object_end(w);
+    }
     jw_array_begin(w, "warnings");
     if (!hs_gain_depends_on_flow(&q->gain))
         jw_string(w, NULL,
@@ -277,5 +335,7 @@ void sim_hho_write_on(jw *w, const sim_hho_result *r)
 void sim_hho_free(sim_hho_result *r)
 {
     free(r->on_series);
+    free(r->trace);
     r->on_series = NULL;
+    r->trace = NULL;
 }

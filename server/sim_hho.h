@@ -9,6 +9,7 @@
 #include <jansson.h>
 #include <stdbool.h>
 
+#include "hho_loop.h"
 #include "hho_strategy.h"
 #include "json_read.h"
 #include "json_write.h"
@@ -33,7 +34,7 @@ typedef struct sim_hho_flow {
     double crossover_w;             /* NaN when the gain never beats break-even */
     hs_hho_outcome always, smart;
     hs_hho_outcome coupled_always, coupled_smart;   /* when coupled */
-    double coupled_fuel_off_kg;
+    hs_sim_summary coupled_always_sum, coupled_smart_sum;
 } sim_hho_flow;
 
 typedef struct sim_hho_result {
@@ -42,19 +43,27 @@ typedef struct sim_hho_result {
     size_t nflows;
     double best_lpm, best_saving_kg;
     double plain_fuel_kg;           /* the forward model's own cycle fuel (no HHO) */
+    double coupled_off_fuel_kg;     /* coupled run with HHO off: equals plain_fuel_kg */
     double *on_series;              /* owned: nflows x npoints, smart on/off at the output times */
     size_t npoints;
+    hs_hho_recorder rec;            /* the per-step trace of the plain run */
+    double *trace;                  /* owned: the recorder's three arrays */
 } sim_hho_result;
 
 /* Decode SIM_HHO_KEYS of root; the gain defaults to a constant reference_gain_pct. */
 void sim_hho_decode(jr_ctx *c, json_t *root, const req_hho *h, sim_hho_req *q);
 
-/* Run the per-step trace of (v, cyc, o), evaluate every flow and strategy, search the best
- * flow, and (when asked) the coupled runs. out_t_s/npoints: the output series' times, for
- * the 1 Hz hho_on arrays (NULL/0: none). Errors go to c. */
-hs_status sim_hho_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc, const hs_sim_opts *o,
-                      const req_hho *h, const sim_hho_req *q, const double *out_t_s,
-                      size_t npoints, sim_hho_result *r);
+/* Allocate the per-step trace of a run of cyc with options *o and hook its recorder into *o
+ * (so the plain run records it: one run serves the answer and the strategies). */
+hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho_result *r);
+
+/* After the plain run (summary plain): every flow and strategy on the recorded trace, the
+ * best flow, and, when asked, the coupled runs (options o without the recorder).
+ * out_t_s/npoints: the output series' times for the hho_on arrays (NULL/0: none). */
+hs_status sim_hho_analyse(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
+                          const hs_sim_opts *o, const req_hho *h, const sim_hho_req *q,
+                          const hs_sim_summary *plain, const double *out_t_s, size_t npoints,
+                          sim_hho_result *r);
 
 /* Echo the request's gain model and options into the current "inputs" object. */
 void sim_hho_write_inputs(jw *w, const sim_hho_req *q);

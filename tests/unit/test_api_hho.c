@@ -144,6 +144,25 @@ static void flow_dependent_gain(void **state)
     json_decref(a);
 }
 
+/* coupled: the same strategies with HHO inside the model; off equals the plain run. */
+static void coupled_answer(void **state)
+{
+    (void)state;
+    json_t *a = run_ok("{\"cycle\": \"nedc\", \"coupled\": true, \"output\": {\"time_series\": false}}");
+    assert_true(num(a, "hho/coupled/off_fuel_g") == num(a, "summary/fuel_g"));
+    assert_true(num(a, "hho/coupled/baseline_fuel_g") == num(a, "summary/fuel_g"));
+    assert_int_equal(json_array_size(at(a, "hho/coupled/flows")), 3);
+    /* 30 l/min at 6 % never pays off inside the model either */
+    assert_true(num(a, "hho/coupled/flows/2/always/fuel_saving_g") < 0.0);
+    assert_near(num(a, "hho/coupled/flows/2/smart/on_time_share"), 0.0, 0.0);
+    /* the driver still follows the trace with the extra load */
+    assert_true(num(a, "hho/coupled/flows/2/always_speed_rms_error_kmh") < 0.5);
+    json_decref(a);
+    a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    assert_null(json_object_get(at(a, "hho"), "coupled"));
+    json_decref(a);
+}
+
 typedef struct bad_case {
     const char *req;
     const char *field;
@@ -203,6 +222,7 @@ int main(void)
         cmocka_unit_test(saving_matches_independent_integration),
         cmocka_unit_test(chain_and_model_source),
         cmocka_unit_test(flow_dependent_gain),
+        cmocka_unit_test(coupled_answer),
         cmocka_unit_test(every_bad_input_rule),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
