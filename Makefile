@@ -25,6 +25,9 @@ SERVER_SRC := $(wildcard server/*.c)
 SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o)
 # the OpenAPI contract, embedded in the daemon for GET /openapi.yaml
 SERVER_OBJ += $(BUILD)/gen/openapi_yaml.o
+# web dashboard (issue 9, docs/web.md): web/dist, embedded for GET / (rules further down)
+WEB_DIST   := web/dist/index.html web/dist/app.js web/dist/app.css
+SERVER_OBJ += $(BUILD)/gen/web_assets.o
 # everything of server/ but the program's entry point, for the tests to link against
 SERVER_LIB_OBJ := $(filter-out $(BUILD)/server/main.o,$(SERVER_OBJ))
 UNIT_SRC   := $(wildcard tests/unit/test_*.c)
@@ -49,6 +52,20 @@ $(BUILD)/gen/openapi_yaml.c: tools/embed.sh api-spec/openapi.yaml
 
 $(BUILD)/gen/openapi_yaml.o: $(BUILD)/gen/openapi_yaml.c
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+# --- web dashboard (issue 9, docs/web.md) ---------------------------------------------------
+# web/dist is the committed output of `npm ci && npm run build` in web/ (the suite
+# tests/suites/web.sh checks it is the build of web/src), so `make` needs neither node nor
+# the network: it only embeds the three files, as it does the OpenAPI text.
+$(BUILD)/gen/web_assets.c: tools/embed.sh $(WEB_DIST)
+	@mkdir -p $(@D)
+	{ sh tools/embed.sh hs_web_index_html web/dist/index.html && \
+	  sh tools/embed.sh hs_web_app_js web/dist/app.js && \
+	  sh tools/embed.sh hs_web_app_css web/dist/app.css; } > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/gen/web_assets.o: $(BUILD)/gen/web_assets.c
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+# --- end of the web dashboard block ---------------------------------------------------------
 
 $(BUILD)/core/%.o: core/%.c
 	@mkdir -p $(@D)
@@ -106,3 +123,24 @@ clean:
 
 .PHONY: .deps-ok
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+
+# --- packaging and scale-out (issue 8, docs/deploy.md) --------------------------------------
+# docker-test: as root, build docker/Dockerfile with buildah (no Docker engine needed) and check
+#   the daemon run from the image; caches a debootstrap tarball in build/docker-cache.
+# deploy-test: `hhosim probe`, then three daemons behind Debian's haproxy with the settings of
+#   docker/haproxy.cfg: 300 requests, one backend stopped mid-run, none lost.
+# k8s-test: docker/k8s/*.yaml and docker/compose.yaml against their schemas (npm packages).
+.PHONY: docker-test deploy-test k8s-test
+docker-test: .deps-ok
+	$(MAKE) all
+	HHOSIM=$(BUILD)/hhosim sh tests/deploy/docker.sh
+
+deploy-test: .deps-ok
+	@sh tools/deps.sh ensure deploy
+	$(MAKE) all
+	HHOSIM=$(BUILD)/hhosim sh tests/deploy/probe.sh
+	HHOSIM=$(BUILD)/hhosim sh tests/deploy/haproxy.sh
+
+k8s-test:
+	sh tests/deploy/manifests.sh
+# --- end of the packaging block -------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "http_handlers.h"
+#include "http_web.h" /* the dashboard (issue 9) */
 
 #define JSON "application/json"
 #define CSV "text/csv"
@@ -21,6 +22,8 @@ static const http_route routes[] = {
     {"cycle", "/v1/cycles/", true, "GET", 0, {JSON, CSV}, http_h_cycle},
     {"vehicles", "/v1/vehicles", false, "GET", 0, {JSON}, http_h_vehicles},
     {"vehicle", "/v1/vehicles/", true, "GET", 0, {JSON}, http_h_vehicle},
+    {"web", "/", false, "GET", 0, {"text/html"}, http_h_web_index},   /* dashboard, issue 9 */
+    {"web-asset", "/assets/", true, "GET", 0, {"text/javascript", "text/css"}, http_h_web_asset},
     {"break-even", "/v1/break-even", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON},
      http_h_break_even},
     {"simulate", "/v1/simulate", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON, CSV},

@@ -1,6 +1,7 @@
 #!/bin/sh
 # deps.sh - the Debian 12 packages hhosim needs, and their installation.
-# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench ci; default build test)
+# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench ci browser node;
+#        default build test)
 #   install: apt-get install them (as root).
 #   ensure:  do nothing if all are present; otherwise install as root, or print the one
 #            apt-get line to run and fail.
@@ -17,6 +18,14 @@ for g in $groups; do
     test) pkgs="$pkgs libcmocka-dev curl nodejs jq" ;;
     bench) pkgs="$pkgs wrk" ;;
     ci) pkgs="$pkgs clang" ;;
+    # make docker-test (buildah builds docker/Dockerfile without a Docker engine) and
+    # make deploy-test (the scale-out test behind HAProxy), see docs/deploy.md
+    docker) pkgs="$pkgs buildah debootstrap curl" ;;
+    deploy) pkgs="$pkgs haproxy curl" ;;
+    # the dashboard's browser test (tests/suites/web.sh); node: only where no Node.js is
+    # installed (a Node.js from elsewhere brings its own npm, which Debian's npm would fight)
+    browser) pkgs="$pkgs chromium" ;;
+    node) pkgs="$pkgs nodejs npm" ;;
     *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;
     esac
 done
