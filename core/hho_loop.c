@@ -3,14 +3,17 @@
 
 void hs_hho_loop_init(hs_hho_loop *l, const hs_hho_params *p, const hs_gain_model *g,
                       double flow_lpm, hs_strategy s, hs_eta0_source src, double alternator_eff,
-                      double lhv_fuel, double base_extra_w)
+                      double lhv_fuel, double base_extra_w, double headroom_w)
 {
     hs_hho_loop z = {0};
     *l = z;
     l->p = *p;
     l->gain = g;
     l->flow_lpm = flow_lpm;
-    l->h2_kg_s = hs_hho_h2_flow(p, flow_lpm);
+    double h2 = hs_hho_h2_flow(p, flow_lpm);
+    double want_el = hs_hho_aux_power(p, h2) * alternator_eff;   /* electrical, W */
+    l->supply_share = want_el > headroom_w ? (headroom_w > 0.0 ? headroom_w / want_el : 0.0) : 1.0;
+    l->h2_kg_s = h2 * l->supply_share;
     l->p_aux_w = hs_hho_aux_power(p, l->h2_kg_s);
     l->strategy = s;
     l->src = src;

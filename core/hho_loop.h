@@ -9,6 +9,9 @@
  * fuel energy (eq 8): fuel = fuel_model / (1 + gain/100) - m LHV_H2 / LHV_f (>= 0).
  * The strategy decides from the previous step's useful power (crank power less P_AUX),
  * and its decision loads the alternator from the next step: an explicit coupling.
+ * The alternator delivers at most alternator_max_w: an electrolyzer asking more gets that
+ * share of its power and makes that share of its hydrogen (supply_share < 1), as a real
+ * 12 V system would; the quasi-static figures keep the paper's unbounded supply.
  */
 #ifndef HS_HHO_LOOP_H
 #define HS_HHO_LOOP_H
@@ -23,6 +26,7 @@ typedef struct hs_hho_loop {
     hs_strategy strategy;
     hs_eta0_source src;
     double alternator_eff, lhv_fuel, base_extra_w;
+    double supply_share;         /* share of the requested electrolyzer power available */
     /* state */
     int on;                      /* decision in force for the current step */
     /* result */
@@ -30,10 +34,11 @@ typedef struct hs_hho_loop {
 } hs_hho_loop;
 
 /* Prepare a coupled run of strategy s at flow_lpm; base_extra_w is the electrical load the
- * options already add. The vehicle's alternator efficiency and fuel LHV are passed in. */
+ * options already add, headroom_w what the alternator can still deliver on top of all the
+ * other loads. The vehicle's alternator efficiency and fuel LHV are passed in. */
 void hs_hho_loop_init(hs_hho_loop *l, const hs_hho_params *p, const hs_gain_model *g,
                       double flow_lpm, hs_strategy s, hs_eta0_source src, double alternator_eff,
-                      double lhv_fuel, double base_extra_w);
+                      double lhv_fuel, double base_extra_w, double headroom_w);
 
 /* The hs_sim_step_hook of a coupled run (ctx = hs_hho_loop *). */
 double hs_hho_loop_step(void *ctx, double t_s, double h_s, double p_u_w, double fuel_kg_s,

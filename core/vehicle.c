@@ -83,6 +83,8 @@ static const hs_vehicle presets[] = {
 
         .alternator_eff = 0.67,         /* EU Decision 2017/785 baseline (MP 5, H) */
         .electrical_load_w = 350.0,     /* type-approval demand, EU 2017/785 (MP 5, H) */
+        .alternator_max_w = 1800.0,     /* 12 V, ~125 A x 14.3 V; MP 5: 1.3-2 kW for a
+                                           B-segment car (estimate, L) */
 
         .p_amb_pa = 101325.0,           /* standard atmosphere */
         .t_amb_k = 296.15,              /* 23 C, GTR 15 test-cell nominal */
@@ -279,6 +281,9 @@ hs_status hs_vehicle_check(const hs_vehicle *v, hs_diag *d)
     NONNEG(fuel_co2_kg_kg);
     EFF(alternator_eff);
     NONNEG(electrical_load_w);
+    if (!(v->alternator_max_w >= v->electrical_load_w) || !isfinite(v->alternator_max_w))
+        return hs_fail(d, HS_E_INVALID, "alternator_max_w", -1,
+                       "must be finite and >= electrical_load_w");
 
     POS(p_amb_pa);
     POS(t_amb_k);

@@ -92,6 +92,8 @@ typedef struct hs_vehicle {
     /* --- electrical --- */
     double alternator_eff;        /* (0, 1] */
     double electrical_load_w;     /* constant on-board electrical load, >= 0 */
+    double alternator_max_w;      /* most electrical power the alternator delivers, W,
+                                     >= electrical_load_w (bounds the electrolyzer) */
 
     /* --- air path: ambient, gases, manifolds, boost, exhaust restriction --- */
     double p_amb_pa;              /* > 0 */

@@ -75,6 +75,7 @@ static const veh_field fields[] = {
     D("fuel_co2_kg_per_kg", fuel_co2_kg_kg, 1.0),
     D("alternator_eff", alternator_eff, 1.0),
     D("electrical_load_w", electrical_load_w, 1.0),
+    D("alternator_max_w", alternator_max_w, 1.0),
     D("p_amb_pa", p_amb_pa, 1.0),
     D("t_amb_k", t_amb_k, 1.0),
     D("r_air_j_kgk", r_air_j_kgk, 1.0),

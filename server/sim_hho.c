@@ -156,13 +156,15 @@ hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho
 /* One coupled run of strategy s at flow f; errors go to c. */
 static hs_status coupled_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
                              const hs_sim_opts *o, const req_hho *h, const sim_hho_req *q,
-                             double flow, hs_strategy s, hs_hho_outcome *out, hs_sim_summary *sum)
+                             double flow, hs_strategy s, hs_hho_outcome *out, hs_sim_summary *sum,
+                             double *supply_share)
 {
     hs_hho_loop loop;
     hs_hho_params p = h->p;
     p.lhv_fuel = v->fuel_lhv_j_kg;
     hs_hho_loop_init(&loop, &p, &q->gain, flow, s, h->eta0_model ? HS_ETA0_MODEL : HS_ETA0_CONSTANT,
-                     v->alternator_eff, v->fuel_lhv_j_kg, o->extra_electrical_w);
+                     v->alternator_eff, v->fuel_lhv_j_kg, o->extra_electrical_w,
+                     v->alternator_max_w - v->electrical_load_w - o->extra_electrical_w);
     hs_sim_opts oc = *o;
     oc.step_hook = hs_hho_loop_step;
     oc.step_ctx = &loop;
@@ -171,6 +173,7 @@ static hs_status coupled_run(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc
     if (st != HS_OK)
         jr_error_diag(c, st, &d, NULL);
     *out = loop.out;
+    *supply_share = loop.supply_share;
     return st;
 }
 
@@ -218,15 +221,17 @@ hs_status sim_hho_analyse(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
         return HS_OK;
     hs_hho_outcome off;
     hs_sim_summary sum;
-    hs_status st = coupled_run(c, v, cyc, o, h, q, h->flows_lpm[0], HS_STRAT_OFF, &off, &sum);
+    double share;
+    hs_status st = coupled_run(c, v, cyc, o, h, q, h->flows_lpm[0], HS_STRAT_OFF, &off, &sum,
+                               &share);
     r->coupled_off_fuel_kg = sum.fuel_kg;
     for (size_t f = 0; st == HS_OK && f < h->nflows; f++) {
         sim_hho_flow *fl = &r->flows[f];
         st = coupled_run(c, v, cyc, o, h, q, fl->flow_lpm, HS_STRAT_ALWAYS, &fl->coupled_always,
-                         &fl->coupled_always_sum);
+                         &fl->coupled_always_sum, &fl->supply_share);
         if (st == HS_OK)
             st = coupled_run(c, v, cyc, o, h, q, fl->flow_lpm, HS_STRAT_SMART, &fl->coupled_smart,
-                             &fl->coupled_smart_sum);
+                             &fl->coupled_smart_sum, &share);
     }
     return st;
 }
@@ -306,6 +311,7 @@ void sim_hho_write(jw *w, const req_hho *h, const sim_hho_req *q, const sim_hho_
             const sim_hho_flow *fl = &r->flows[f];
             jw_object_begin(w, NULL);
             jw_number(w, "flow_lpm", fl->flow_lpm);
+            jw_number(w, "electrolyzer_supply_share", fl->supply_share);
             write_outcome(w, "always", &fl->coupled_always, pb);
             write_outcome(w, "smart", &fl->coupled_smart, pb);
             jw_number(w, "always_speed_rms_error_kmh",
@@ -316,6 +322,15 @@ void sim_hho_write(jw *w, const req_hho *h, const sim_hho_req *q, const sim_hho_
         jw_object_end(w);
     }
     jw_array_begin(w, "warnings");
+    for (size_t f = 0; q->coupled && f < r->nflows; f++)
+        if (r->flows[f].supply_share < 1.0) {
+            char msg[200];
+            snprintf(msg, sizeof msg,
+                     "coupled: %g l/min needs more electrical power than the alternator can "
+                     "deliver; the electrolyzer gets %.0f %% of it (alternator_max_w)",
+                     r->flows[f].flow_lpm, 100.0 * r->flows[f].supply_share);
+            jw_string(w, NULL, msg);
+        }
     if (!hs_gain_depends_on_flow(&q->gain))
         jw_string(w, NULL,
                   "best_flow: the BTE gain does not depend on the HHO flow, so the cost grows with "

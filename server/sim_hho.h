@@ -35,6 +35,7 @@ typedef struct sim_hho_flow {
     hs_hho_outcome always, smart;
     hs_hho_outcome coupled_always, coupled_smart;   /* when coupled */
     hs_sim_summary coupled_always_sum, coupled_smart_sum;
+    double supply_share;            /* coupled: share of the electrolyzer power available */
 } sim_hho_flow;
 
 typedef struct sim_hho_result {

@@ -152,9 +152,13 @@ static void coupled_answer(void **state)
     assert_true(num(a, "hho/coupled/off_fuel_g") == num(a, "summary/fuel_g"));
     assert_true(num(a, "hho/coupled/baseline_fuel_g") == num(a, "summary/fuel_g"));
     assert_int_equal(json_array_size(at(a, "hho/coupled/flows")), 3);
-    /* 30 l/min at 6 % never pays off inside the model either */
+    /* 30 l/min always loses fuel inside the model too; its electrolyzer would need
+     * 3936.24 W x 0.67 = 2637.3 W electrical, the alternator has 1800 - 350 = 1450 W left:
+     * supply share 1450 / 2637.3 = 0.5498 (and a warning says so) */
     assert_true(num(a, "hho/coupled/flows/2/always/fuel_saving_g") < 0.0);
-    assert_near(num(a, "hho/coupled/flows/2/smart/on_time_share"), 0.0, 0.0);
+    assert_near(num(a, "hho/coupled/flows/2/electrolyzer_supply_share"), 0.5498, 1e-4);
+    assert_near(num(a, "hho/coupled/flows/0/electrolyzer_supply_share"), 1.0, 0.0);
+    assert_non_null(strstr(json_string_value(at(a, "hho/warnings/0")), "30 l/min needs more"));
     /* the driver still follows the trace with the extra load */
     assert_true(num(a, "hho/coupled/flows/2/always_speed_rms_error_kmh") < 0.5);
     json_decref(a);

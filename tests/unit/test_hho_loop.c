@@ -15,7 +15,7 @@ static void hook_step_by_hand(void **state)
     hs_hho_params p = hs_hho_params_paper();
     hs_gain_model g = hs_gain_paper();
     hs_hho_loop l;
-    hs_hho_loop_init(&l, &p, &g, 5.0, HS_STRAT_ALWAYS, HS_ETA0_CONSTANT, 0.67, 43.1e6, 0.0);
+    hs_hho_loop_init(&l, &p, &g, 5.0, HS_STRAT_ALWAYS, HS_ETA0_CONSTANT, 0.67, 43.1e6, 0.0, 1e9);
     double extra = 0.0;
     /* first step: off (nothing decided yet), fuel untouched; decides on for the next */
     assert_near(hs_hho_loop_step(&l, 0.2, 0.2, 20e3, 1e-3, &extra), 1e-3, 0.0);
@@ -36,7 +36,7 @@ static void hook_smart_uses_useful_power(void **state)
     hs_hho_params p = hs_hho_params_paper();
     hs_gain_model g = hs_gain_paper();
     hs_hho_loop l;
-    hs_hho_loop_init(&l, &p, &g, 1.0, HS_STRAT_SMART, HS_ETA0_CONSTANT, 0.67, 43.1e6, 0.0);
+    hs_hho_loop_init(&l, &p, &g, 1.0, HS_STRAT_SMART, HS_ETA0_CONSTANT, 0.67, 43.1e6, 0.0, 1e9);
     double extra = 0.0;
     hs_hho_loop_step(&l, 0.2, 0.2, 1500.0, 1e-4, &extra);
     assert_false(l.on);
@@ -64,7 +64,8 @@ static void coupled_off_is_plain(void **state)
         hs_gain_model g = hs_gain_paper();
         hs_hho_loop l;
         hs_hho_loop_init(&l, &p, &g, 5.0, HS_STRAT_OFF, HS_ETA0_CONSTANT, v.alternator_eff,
-                         v.fuel_lhv_j_kg, 0.0);
+                         v.fuel_lhv_j_kg, 0.0,
+                         v.alternator_max_w - v.electrical_load_w);
         o.step_hook = hs_hho_loop_step;
         o.step_ctx = &l;
         assert_int_equal(hs_sim_run(&v, c, &o, NULL, &coupled, NULL), HS_OK);
@@ -93,7 +94,8 @@ static void coupled_without_gain_costs_fuel(void **state)
     g.constant_pct = 0.0;
     hs_hho_loop l;
     hs_hho_loop_init(&l, &p, &g, 5.0, HS_STRAT_ALWAYS, HS_ETA0_CONSTANT, v.alternator_eff,
-                     v.fuel_lhv_j_kg, 0.0);
+                     v.fuel_lhv_j_kg, 0.0,
+                         v.alternator_max_w - v.electrical_load_w);
     o.step_hook = hs_hho_loop_step;
     o.step_ctx = &l;
     assert_int_equal(hs_sim_run(&v, c, &o, NULL, &coupled, NULL), HS_OK);
