@@ -37,6 +37,10 @@ hs_status api_simulate(const char *body, size_t len, buf *out, jr_ctx *err);
 /* The same run, answered as CSV: the time series with a header row (Accept: text/csv). */
 hs_status api_simulate_csv(const char *body, size_t len, buf *out, jr_ctx *err);
 
+/* POST /v1/gearshift, `hhosim gearshift`: UN GTR 15 Annex 2 gears and clutch per second
+ * and the summary (docs/gtr15.md). */
+hs_status api_gearshift(const char *body, size_t len, buf *out, jr_ctx *err);
+
 /* GET /v1/vehicles, /v1/vehicles/{name}, `hhosim vehicles`, `hhosim vehicle NAME`. */
 hs_status api_vehicles(buf *out);
 hs_status api_vehicle(const char *name, buf *out, jr_ctx *err);

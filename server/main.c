@@ -25,6 +25,7 @@ static void usage(FILE *f)
           "  simulate [--csv] [FILE|-]\n"
           "                        the forward vehicle model over a cycle (summary, time\n"
           "                        series, break-even curves); --csv: the time series as CSV\n"
+          "  gearshift [FILE|-]    WLTC (or any 1 Hz cycle) gears by UN GTR 15 Annex 2\n"
           "  vehicles              the vehicle presets with every parameter\n"
           "  vehicle NAME          one preset\n"
           "  serve [FLAGS]         the HTTP/JSON daemon (hhosim serve --help; docs/http.md)\n"
@@ -118,6 +119,8 @@ int main(int argc, char **argv)
         return run_body_op(api_simulate_csv, argc - 1, argv + 1);
     if (strcmp(cmd, "simulate") == 0)
         return run_body_op(api_simulate, argc, argv);
+    if (strcmp(cmd, "gearshift") == 0)
+        return run_body_op(api_gearshift, argc, argv);
     if (strcmp(cmd, "vehicles") == 0 && argc == 2) {
         buf out = BUF_INIT;
         return finish(api_vehicles(&out), &out, NULL);
