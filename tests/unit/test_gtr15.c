@@ -56,7 +56,7 @@ static void load_case(int id, gs_case *c)
     in->safety_margin = jnum(c->root, "safety_margin_SM");
     json_t *ndv = json_object_get(c->root, "ndv_rpm_per_kmh");
     for (int g = 0; g < in->ng; g++) {
-        char k[4];
+        char k[12];
         snprintf(k, sizeof k, "%d", g + 1);
         in->ndv_rpm_per_kmh[g] = jnum(ndv, k);
     }
