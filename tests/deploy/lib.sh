@@ -8,9 +8,9 @@ pass() { echo "PASS: $1"; passed=$((passed + 1)); }
 fail() { echo "FAIL: $1${2:+ ($2)}"; failed=$((failed + 1)); }
 # check NAME COMMAND...: PASS when the command succeeds
 check() {
-    n=$1
+    _cn=$1
     shift
-    if "$@"; then pass "$n"; else fail "$n"; fi
+    if "$@"; then pass "$_cn"; else fail "$_cn"; fi
 }
 summary() {
     echo "$passed passed, $failed failed"
