@@ -136,7 +136,8 @@ while [ $i -le $TOTAL ]; do
     i=$((i + 1))
 done >"$tmp/curl.cfg"
 # one line per answer: status, backend, file
-curl -sS --parallel --parallel-max $PARALLEL -K "$tmp/curl.cfg" >"$tmp/results" 2>"$tmp/curl.err" &
+: >"$tmp/results"   # exists before the watcher below first counts it
+curl -sS --parallel --parallel-max $PARALLEL -K "$tmp/curl.cfg" >>"$tmp/results" 2>"$tmp/curl.err" &
 LOADPID=$!
 stopped2=
 killed3=
