@@ -22,7 +22,8 @@ start_daemon() {
     out=$1
     err=$2
     shift 2
-    "$HHOSIM" serve --listen 127.0.0.1:0 "$@" >"$out" 2>"$err" &
+    : >"$out"   # exists before the first read below, whenever the shell opens it
+    "$HHOSIM" serve --listen 127.0.0.1:0 "$@" >>"$out" 2>"$err" &
     DPID=$!
     DPORT=
     i=0
