@@ -142,10 +142,11 @@ await step('HHO table when the answer has the analysis', async () => {
   const visible = await page.isVisible('#hho-section');
   if (!answer.hho) return visible ? 'shown without answer.hho' : '';
   const rows = await page.$$eval('#hho tr', (r) => r.length);
-  const want = 1 + 2 * answer.hho.flows.length;
+  const want = 1 + 2 * answer.hho.flows.length * (answer.hho.coupled ? 2 : 1);
   return visible && rows === want ? '' : `visible=${visible} rows=${rows}, want ${want}`;
 });
 
+await page.evaluate(() => window.scrollTo(0, 0));
 await page.screenshot({ path: join(shots, 'dashboard-1280x800.png') });
 await page.screenshot({ path: join(shots, 'dashboard-1280x800-full.png'), fullPage: true });
 
@@ -176,6 +177,21 @@ await step('the curl line on screen reproduces the answer byte for byte', async 
   return out === answerText ? '' : `curl gave ${out.length} bytes, the page ${answerText.length}`;
 });
 await step('no console error during the run and downloads', () => (errors.length ? errors.join(' | ') : ''));
+
+// --- the HHO strategy inputs, where the service has them ----------------------------------
+if (await page.isVisible('#coupled')) {
+  await page.check('#coupled');
+  await page.fill('#bte_gain', '8');
+  await page.selectOption('#cycle', 'nedc');
+  const c = await simulate(page);
+  await step('HHO inputs: a coupled NEDC run with an 8 % gain fills the coupled rows', async () => {
+    if (c.response.status() !== 200) return `HTTP ${c.response.status()}`;
+    if (!c.request.coupled || c.request.bte_gain.constant_pct !== 8) return JSON.stringify(c.request).slice(0, 120);
+    const runs = await page.$$eval('#hho tr td:first-child', (t) => t.map((x) => x.textContent));
+    return runs.includes('coupled') && runs.includes('quasi-static') ? '' : `runs: ${[...new Set(runs)]}`;
+  });
+  await page.uncheck('#coupled');
+}
 
 // --- a bad value: the API's message at its field -----------------------------------------
 await page.fill('#hho_flows_lpm', '1, -5, 30');

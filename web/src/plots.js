@@ -67,6 +67,7 @@ function vline(x, color) {
     const ctx = u.ctx;
     ctx.save();
     ctx.strokeStyle = color;
+    ctx.setLineDash([]); // not the dash of the last series drawn
     ctx.lineWidth = 2 * devicePixelRatio;
     ctx.beginPath();
     ctx.moveTo(px, u.bbox.top);

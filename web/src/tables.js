@@ -39,13 +39,15 @@ function row(table, cells, header = false) {
 
 export function summaryTable(answer) {
   const table = document.getElementById('summary');
+  const energy = document.getElementById('energy');
   table.replaceChildren();
+  for (const tr of [...energy.rows]) tr.remove();
   const s = answer.summary;
+  energy.hidden = !s.energy_kwh;
   for (const [k, v] of Object.entries(s)) {
     if (k === 'warnings') continue;
     if (k === 'energy_kwh' && v && typeof v === 'object') {
-      for (const [part, e] of Object.entries(v))
-        row(table, [`Energy: ${part.replaceAll('_', ' ')}`, num(e), 'kWh']);
+      for (const [part, e] of Object.entries(v)) row(energy, [part.replaceAll('_', ' '), num(e), 'kWh']);
       continue;
     }
     if (typeof v === 'object') continue;
@@ -79,22 +81,28 @@ export function hhoTable(answer) {
   if (!hho) return;
   const table = document.getElementById('hho');
   table.replaceChildren();
-  row(table, ['Flow (l/min)', 'Crossover (kW)', 'Strategy', ...STRATEGY_COLUMNS.map((c) => c[1])], true);
-  for (const f of hho.flows || []) {
-    for (const strategy of ['always', 'smart']) {
-      const s = f[strategy];
-      if (!s) continue;
-      const tr = row(table, [num(f.flow_lpm), num(f.crossover_power_kw), strategy,
-        ...STRATEGY_COLUMNS.map(([k, , show]) => (s[k] == null ? '–' : show(s[k])))]);
-      if (s.fuel_saving_g > 0) tr.classList.add('saves');
+  // the coupled run (HHO inside the vehicle model) has the same shape: its rows follow
+  const runs = [['quasi-static', hho.flows || []]];
+  if (hho.coupled && hho.coupled.flows) runs.push(['coupled', hho.coupled.flows]);
+  row(table, ['Run', 'Flow (l/min)', 'Crossover (kW)', 'Strategy', ...STRATEGY_COLUMNS.map((c) => c[1])], true);
+  for (const [run, flows] of runs) {
+    for (const f of flows) {
+      for (const strategy of ['always', 'smart']) {
+        const s = f[strategy];
+        if (!s) continue;
+        const tr = row(table, [run, num(f.flow_lpm), f.crossover_power_kw == null ? '–' : num(f.crossover_power_kw),
+          strategy, ...STRATEGY_COLUMNS.map(([k, , show]) => (s[k] == null ? '–' : show(s[k])))]);
+        if (s.fuel_saving_g > 0) tr.classList.add('saves');
+      }
     }
   }
   const notes = [];
   if (hho.baseline_fuel_g != null) notes.push(`Fuel without HHO: ${num(hho.baseline_fuel_g)} g.`);
+  if (hho.coupled && hho.coupled.baseline_fuel_g != null)
+    notes.push(`Coupled run without HHO: ${num(hho.coupled.baseline_fuel_g)} g.`);
   if (hho.best_flow) {
     notes.push(`Best flow under "smart": ${num(hho.best_flow.flow_lpm)} l/min, ` +
       `saving ${num(hho.best_flow.fuel_saving_pct, 3)} %.`);
   }
-  if (hho.coupled) notes.push(`Coupled run: ${JSON.stringify(hho.coupled)}`);
   document.getElementById('hho-note').textContent = notes.join(' ');
 }
