@@ -78,8 +78,12 @@ test('SIGTERM with requests in flight: all complete, /readyz 503, exit 0', local
       await new Promise((r) => setTimeout(r, 5));
     }
     d.proc.kill('SIGTERM');
-    await new Promise((r) => setTimeout(r, 20));
-    const ready = await onAgent('/readyz');
+    let ready;
+    for (let i = 0; i < 400; i++) { // until the signal thread has marked the daemon draining
+      ready = await onAgent('/readyz');
+      if (ready.status !== 200) break;
+      await new Promise((r) => setTimeout(r, 5));
+    }
     assert.equal(ready.status, 503);
     assert.equal(JSON.parse(ready.text).status, 'draining');
     assert.equal(ready.headers.connection, 'close');
