@@ -93,7 +93,8 @@ size_t jw_format_double(char *dst, double x)
     int dec = JW_DIGITS - 1 - decade_of(ax);
     if (dec < 0)
         dec = 0;
-    uint64_t m = (uint64_t)llround(ax * pow10_tab[dec]);
+    /* the scaled value is below 2^34, so adding 0.5 is exact: this is llround, inline */
+    uint64_t m = (uint64_t)(ax * pow10_tab[dec] + 0.5);
     while (dec > 0 && m % 10 == 0) {   /* trailing zeros of the fraction */
         m /= 10;
         dec--;
