@@ -3,18 +3,13 @@
 #include <stdlib.h>
 
 #include "api.h"
+#include "gtr15_run.h"
 #include "req_cycle.h"
 #include "req_gtr15.h"
 
 static const char *const clutch_names[] = {"engaged", "disengaged", "undefined"};
 
-typedef struct gs_run {
-    double *v_kmh;
-    signed char *gear;
-    unsigned char *clutch;
-    void *work;
-    hs_gtr15_summary s;
-} gs_run;
+typedef gtr15_run gs_run;
 
 static void gs_encode(buf *out, const req_gtr15 *q, const req_cycle *rc, const gs_run *r)
 {
@@ -61,21 +56,11 @@ static void gs_encode(buf *out, const req_gtr15 *q, const req_cycle *rc, const g
 
 static void gs_compute(jr_ctx *err, const req_gtr15 *q, const req_cycle *rc, gs_run *r)
 {
-    const hs_cycle *cy = &rc->cycle;
-    size_t ws = hs_gtr15_work_size(cy->n);
-    r->v_kmh = malloc(cy->n * sizeof *r->v_kmh);
-    r->gear = malloc(cy->n);
-    r->clutch = malloc(cy->n);
-    r->work = malloc(ws);
-    if (!r->v_kmh || !r->gear || !r->clutch || !r->work) {
-        jr_error_at(err, HS_E_NOMEM, NULL, "out of memory");
-        return;
-    }
     hs_diag d = {0};
-    hs_status st = hs_gtr15_speeds_from_cycle(cy, r->v_kmh, &d);
-    if (st == HS_OK)
-        st = hs_gtr15_run(&q->in, r->v_kmh, cy->n, r->work, ws, r->gear, r->clutch, &r->s, &d);
-    if (st != HS_OK)
+    hs_status st = gtr15_run_cycle(&q->in, &rc->cycle, r, &d);
+    if (st == HS_E_NOMEM)
+        jr_error_at(err, HS_E_NOMEM, NULL, "out of memory");
+    else if (st != HS_OK)
         req_gtr15_error(err, st, &d, q, rc->custom);
 }
 
@@ -107,9 +92,6 @@ hs_status api_gearshift(const char *body, size_t len, buf *out, jr_ctx *err)
         st = err->errors[0].status;
     json_decref(root);
     req_cycle_free(&rc);
-    free(r.v_kmh);
-    free(r.gear);
-    free(r.clutch);
-    free(r.work);
+    gtr15_run_free(&r);
     return st;
 }

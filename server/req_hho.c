@@ -60,9 +60,12 @@ static void req_hho_aux(jr_ctx *c, json_t *root, req_hho *r)
     static const char *const keys[] = {"electrolyzer", "emg", "battery", NULL};
     size_t mark = jr_push_key(c, "eta_aux");
     double e = 1.0, m = 1.0, b = 1.0;
-    if (jr_object(c, a, keys) && jr_number(c, a, "electrolyzer", &e, JR_UNIT) &
-                                     jr_number(c, a, "emg", &m, JR_UNIT) &
-                                     jr_number(c, a, "battery", &b, JR_UNIT)) {
+    bool ok = jr_object(c, a, keys);
+    /* each member is checked, so one answer lists every bad one */
+    bool ok_e = ok && jr_number(c, a, "electrolyzer", &e, JR_UNIT);
+    bool ok_m = ok && jr_number(c, a, "emg", &m, JR_UNIT);
+    bool ok_b = ok && jr_number(c, a, "battery", &b, JR_UNIT);
+    if (ok_e && ok_m && ok_b) {
         r->aux_chain = true;
         r->aux_electrolyzer = e;
         r->aux_emg = m;
