@@ -129,7 +129,9 @@ await step('hover read-out shows the values under the cursor', async () => {
   await over.hover({ position: { x: box.width * 0.8, y: box.height / 2 } });
   const v = await page.locator('#c-power .u-legend .u-series').nth(1).locator('.u-value').textContent();
   const t = await page.locator('#c-power .u-legend .u-series').nth(0).locator('.u-value').textContent();
-  return /\d/.test(v) && / s$/.test(t) ? '' : `read-out "${t}" "${v}"`;
+  // the time charts share the cursor: the torque chart reads out the same second
+  const t2 = await page.locator('#c-torque .u-legend .u-series').nth(0).locator('.u-value').textContent();
+  return /\d/.test(v) && / s$/.test(t) && t2 === t ? '' : `read-out "${t}" "${v}", torque chart "${t2}"`;
 });
 await step('summary table shows the answer', async () => {
   const answer = JSON.parse(answerText);
