@@ -15,6 +15,13 @@ int hs_hho_decide(const hs_hho_params *p, hs_strategy s, double p_u, double h2, 
     return gain_pct > hs_hho_breakeven_gain_pct(&q, p_u, h2);
 }
 
+/* Eq 9 at BTE eta (W in, kg/s out) without touching the params struct per step:
+ * (P + m (HHV/eta_AUX - LHV_H2 eta)) / (LHV_f eta). */
+static double fuel9(const hs_hho_params *p, double pu, double h2, double eta)
+{
+    return (pu + h2 * (p->hhv_h2 / p->eta_aux - p->lhv_h2 * eta)) / (p->lhv_fuel * eta);
+}
+
 void hs_hho_evaluate(const hs_hho_params *p, hs_eta0_source src, const hs_gain_model *g,
                      double flow_lpm, hs_strategy s, const hs_hho_trace *tr, hs_hho_outcome *out,
                      unsigned char *on)
@@ -23,7 +30,11 @@ void hs_hho_evaluate(const hs_hho_params *p, hs_eta0_source src, const hs_gain_m
     double h2 = hs_hho_h2_flow(p, flow_lpm);
     double p_aux = hs_hho_aux_power(p, h2);
     double dt = tr->dt_s;
-    hs_hho_params q = *p;
+    /* With a constant gain and a constant eta_ICE0 the smart rule is "P_U above the
+     * crossover" (eq 14 inverted once), which saves evaluating eq 14 at every step. */
+    int fixed = g->kind == HS_GAIN_CONSTANT && src == HS_ETA0_CONSTANT;
+    double p_x = fixed ? hs_hho_crossover_power(p, h2, g->constant_pct) : 0.0;
+    double cost = p->hhv_h2 - p->eta_aux * p->eta_ice0 * p->lhv_h2;   /* for eq 14 */
     if (on)
         on[0] = 0;
     for (size_t k = 1; k < tr->n; k++) {
@@ -32,11 +43,20 @@ void hs_hho_evaluate(const hs_hho_params *p, hs_eta0_source src, const hs_gain_m
         double fuel;
         int run = 0;
         if (pu > 0.0 && eta0 > 0.0) {
-            double gain = hs_gain_at(g, pu, flow_lpm);
-            q.eta_ice0 = eta0;
-            run = hs_hho_decide(&q, s, pu, h2, gain, eta0);
-            fuel = run ? hs_hho_fuel_with(&q, pu, h2, eta0 * (1.0 + gain / 100.0))
-                       : hs_hho_fuel_without(&q, pu);
+            double gain = fixed ? g->constant_pct : hs_gain_at(g, pu, flow_lpm);
+            if (s == HS_STRAT_ALWAYS) {
+                run = 1;
+            } else if (s == HS_STRAT_SMART) {
+                if (fixed) {
+                    run = pu > p_x;
+                } else {
+                    double c = src == HS_ETA0_MODEL
+                                   ? p->hhv_h2 - p->eta_aux * eta0 * p->lhv_h2 : cost;
+                    run = gain > 100.0 * h2 / p->eta_aux * c / (pu + eta0 * h2 * p->lhv_h2);
+                }
+            }
+            fuel = run ? fuel9(p, pu, h2, eta0 * (1.0 + gain / 100.0))
+                       : pu / (p->lhv_fuel * eta0);   /* eq 10 */
             o.positive_energy_j += pu * dt;
         } else {
             fuel = tr->fuel_kg_s[k];   /* idle, overrun: the model's own fuel, HHO off */
