@@ -139,6 +139,8 @@ static enum MHD_Result answer(http_server *s, struct MHD_Connection *conn, http_
     http_extra extra = {NULL, false};
     if (q->route)
         extra.allow = http_route_allow(q->route);
+    if (q->keep_body && q->body.oom && !q->reject)
+        reject(q, HS_E_NOMEM, "the body did not fit in memory%s", "");
     if (q->reject) {
         http_reply_problem(&rep, q->reject, NULL, q->detail);
         if (q->reject != API_METHOD)
