@@ -114,9 +114,18 @@ check: .deps-ok
 san-check: .deps-ok
 	$(MAKE) BUILD=build-san SANITIZE=1 OPT=-O1 check
 
+# The main job: the paper's break-even table, then the daemon in the foreground on
+# RUN_LISTEN (Ctrl-C stops it), with curl lines to try.
+RUN_LISTEN ?= 127.0.0.1:8080
 run: .deps-ok
 	$(MAKE) all
-	echo '{}' | $(BUILD)/hhosim break-even --table
+	@echo '{}' | $(BUILD)/hhosim break-even --table
+	@echo
+	@echo "Try, from another terminal:"
+	@echo "  curl -s http://$(RUN_LISTEN)/healthz"
+	@echo "  curl -s -H 'Content-Type: application/json' -d '{\"cycle\": \"wltc\", \"output\": {\"time_series\": false}}' http://$(RUN_LISTEN)/v1/simulate"
+	@echo "  the dashboard: http://$(RUN_LISTEN)/"
+	$(BUILD)/hhosim serve --listen $(RUN_LISTEN)
 
 clean:
 	rm -rf build build-san build-clang
