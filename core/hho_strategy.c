@@ -37,6 +37,41 @@ void hs_hho_evaluate(const hs_hho_params *p, hs_eta0_source src, const hs_gain_m
     double cost = p->hhv_h2 - p->eta_aux * p->eta_ice0 * p->lhv_h2;   /* for eq 14 */
     if (on)
         on[0] = 0;
+    if (fixed) {
+        /* constant gain and eta_ICE0: eqs 9 and 10 are linear in P_U with constant
+         * coefficients, computed once (no division per step) */
+        double eta = p->eta_ice0 * (1.0 + g->constant_pct / 100.0);
+        double inv0 = 1.0 / (p->lhv_fuel * p->eta_ice0), inv = 1.0 / (p->lhv_fuel * eta);
+        double c9 = h2 * (p->hhv_h2 / p->eta_aux - p->lhv_h2 * eta);
+        double thr = s == HS_STRAT_ALWAYS ? 0.0 : (s == HS_STRAT_SMART ? p_x : INFINITY);
+        double fuel_sum = 0.0, pos = 0.0, on_e = 0.0;
+        size_t n_on = 0;
+        for (size_t k = 1; k < tr->n; k++) {
+            double pu = tr->p_u_w[k];
+            int run = pu > thr && pu > 0.0;
+            if (pu > 0.0) {
+                pos += pu;
+                fuel_sum += run ? (pu + c9) * inv : pu * inv0;
+            } else {
+                fuel_sum += tr->fuel_kg_s[k];
+            }
+            if (run) {
+                n_on++;
+                on_e += pu;
+            }
+            if (on)
+                on[k] = (unsigned char)run;
+        }
+        o.fuel_kg = fuel_sum * dt;
+        o.positive_energy_j = pos * dt;
+        o.on_energy_j = on_e * dt;
+        o.on_time_s = (double)n_on * dt;
+        o.h2_kg = h2 * o.on_time_s;
+        o.aux_energy_j = p_aux * o.on_time_s;
+        o.duration_s = tr->n > 1 ? (double)(tr->n - 1) * dt : 0.0;
+        *out = o;
+        return;
+    }
     for (size_t k = 1; k < tr->n; k++) {
         double pu = tr->p_u_w[k];
         double eta0 = src == HS_ETA0_MODEL ? tr->bte[k] : p->eta_ice0;
