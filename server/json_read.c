@@ -78,6 +78,21 @@ static int jr_depth(json_t *v, int limit)
 json_t *jr_parse(jr_ctx *c, const char *body, size_t len)
 {
     json_error_t err;
+    /* jansson's reader takes a NUL byte for the end of its look-ahead buffer and skips it,
+     * so '{"a":1<NUL>}' would parse: a NUL is never valid JSON text (RFC 8259 section 7) */
+    const char *nul = memchr(body, '\0', len);
+    if (nul) {
+        int line = 1, col = 1;
+        for (const char *s = body; s < nul; s++, col++)
+            if (*s == '\n') {
+                line++;
+                col = 0;
+            }
+        c->syntax = true;
+        jr_error_at(c, HS_E_INVALID, NULL, "invalid JSON at line %d, column %d: NUL byte",
+                    line, col);
+        return NULL;
+    }
     json_t *root = json_loadb(body, len, JSON_REJECT_DUPLICATES | JSON_DECODE_ANY, &err);
     if (!root) {
         c->syntax = true;
