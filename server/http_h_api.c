@@ -57,6 +57,13 @@ void http_h_break_even(const http_call *c, http_reply *r)
     answer(r, api_break_even(c->body, c->body_len, &r->body, &err), &err);
 }
 
+void http_h_gearshift(const http_call *c, http_reply *r)
+{
+    jr_ctx err;
+    jr_init(&err);
+    answer(r, api_gearshift(c->body, c->body_len, &r->body, &err), &err);
+}
+
 void http_h_vehicles(const http_call *c, http_reply *r)
 {
     (void)c;

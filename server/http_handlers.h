@@ -23,6 +23,7 @@ void http_h_openapi(const http_call *c, http_reply *r);
 void http_h_cycles(const http_call *c, http_reply *r);
 void http_h_cycle(const http_call *c, http_reply *r);
 void http_h_break_even(const http_call *c, http_reply *r);
+void http_h_gearshift(const http_call *c, http_reply *r);
 void http_h_vehicles(const http_call *c, http_reply *r);
 void http_h_vehicle(const http_call *c, http_reply *r);
 /* JSON, or the time series as CSV when Accept prefers text/csv. */

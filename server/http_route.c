@@ -28,6 +28,8 @@ static const http_route routes[] = {
      http_h_break_even},
     {"simulate", "/v1/simulate", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON, CSV},
      http_h_simulate},
+    {"gearshift", "/v1/gearshift", false, "POST", HTTP_R_BODY | HTTP_R_COMPUTE, {JSON},
+     http_h_gearshift},
 };
 
 #define NROUTES (sizeof routes / sizeof routes[0])
