@@ -1,46 +1,34 @@
 /* gear_rule.c - the engine-speed gear rule (see gear_rule.h). */
 #include "gear_rule.h"
 
-/* Below this speed (m/s) the car counts as stopped for gear choice. */
-#define STOP_MS 0.5
+/* Highest engine speed the rule shifts into, share of the rev limit (design choice). */
+#define W_HI_SHARE 0.95
+
+void hs_gear_rule_prep(const hs_vehicle *v, const hs_fl_tab *fl, hs_gear_rule_k *k)
+{
+    double eta = v->gearbox_eff * v->final_drive_eff;
+    k->fl = fl;
+    k->n_gears = v->n_gears;
+    k->w_per_v[0] = 0.0;
+    k->t_per_f[0] = 0.0;
+    for (int g = 1; g <= v->n_gears; g++) {
+        double gr = v->gear_ratio[g - 1] * v->final_drive_ratio;
+        k->w_per_v[g] = gr / v->wheel_radius_m;
+        k->t_per_f[g] = v->wheel_radius_m / (gr * eta);
+    }
+    k->drag0 = v->gearbox_drag_nm / eta;
+    k->drag1 = v->gearbox_drag_nm_s / eta;
+    k->w_lo = v->shift_down_speed_rads;
+    k->w_hi = W_HI_SHARE * v->rev_limit_rads;
+    k->w_up = v->shift_up_speed_rads;
+    k->max_load = v->shift_max_load;
+    k->min_time = v->shift_min_gear_time_s;
+}
 
 int hs_gear_rule(const hs_vehicle *v, const hs_fl_tab *fl, int gear, double v_ms, double f_req,
                  double held_s)
 {
-    if (v_ms < STOP_MS)
-        return f_req > 0.0 ? 1 : 0;
-    double eta = v->gearbox_eff * v->final_drive_eff;
-    double wr = v_ms / v->wheel_radius_m;
-    double w_hi = 0.95 * v->rev_limit_rads;
-    int usable[HS_VEHICLE_MAX_GEARS + 1] = {0};
-    double w[HS_VEHICLE_MAX_GEARS + 1] = {0};
-    for (int g = 1; g <= v->n_gears; g++) {
-        double gr = v->gear_ratio[g - 1] * v->final_drive_ratio;
-        w[g] = wr * gr;
-        if (w[g] < v->shift_down_speed_rads || w[g] > w_hi)
-            continue;
-        double t_need = 0.0;
-        if (f_req > 0.0)
-            t_need = (f_req * v->wheel_radius_m / gr + v->gearbox_drag_nm +
-                      v->gearbox_drag_nm_s * w[g]) / eta;
-        usable[g] = t_need <= v->shift_max_load * hs_fl_eval(fl, w[g]);
-    }
-    if (gear >= 1 && gear <= v->n_gears && usable[gear] && held_s < v->shift_min_gear_time_s)
-        return gear;
-    for (int g = v->n_gears; g >= 1; g--) {
-        if (!usable[g])
-            continue;
-        if (gear >= 1 && g > gear && w[g] < v->shift_up_speed_rads)
-            continue;
-        return g;
-    }
-    if (gear >= 1 && gear <= v->n_gears && usable[gear])
-        return gear;
-    if (w[1] < v->shift_down_speed_rads)
-        return f_req > 0.0 ? 1 : 0;
-    /* overloaded in every gear that does not overspeed: the lowest of them (most torque) */
-    for (int g = 1; g <= v->n_gears; g++)
-        if (w[g] <= w_hi)
-            return g;
-    return v->n_gears;
+    hs_gear_rule_k k;
+    hs_gear_rule_prep(v, fl, &k);
+    return hs_gear_rule_k_eval(&k, gear, v_ms, f_req, held_s, NAN, 0.0);
 }
