@@ -1,0 +1,69 @@
+#!/bin/sh
+# bad.sh - the bad-request corpus (issue 7, tests/bad/corpus.mjs), for tests/run.sh: start
+# `$HHOSIM serve` on a free loopback port, send every hostile request of the corpus (status,
+# application/problem+json, the JSON Pointer named, /healthz after each), and feed the ones
+# whose body reaches a decoder to `$HHOSIM break-even|simulate|gearshift` (exit 2, the same
+# messages on stderr). Prints one PASS:/FAIL: line per check.
+# Another instance: BASE_URL=http://host:8080 sh tests/suites/bad.sh (no daemon is started;
+# the command-line half still runs when HHOSIM names a program).
+set -u
+HHOSIM=${HHOSIM:-build/hhosim}
+work=$(mktemp -d)
+pid=
+cleanup() {
+    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
+    rm -rf "$work"
+}
+trap cleanup EXIT
+
+if ! command -v node >/dev/null; then
+    echo "FAIL: bad-request corpus needs node (tools/deps.sh install test)"
+    exit 1
+fi
+base=${BASE_URL:-}
+if [ -z "$base" ]; then
+    "$HHOSIM" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
+    pid=$!
+    for _ in $(seq 100); do
+        base=$(sed -n 's/^listening on //p' "$work/out")
+        [ -n "$base" ] && break
+        sleep 0.1
+    done
+    if [ -z "$base" ]; then
+        echo "FAIL: $HHOSIM serve did not start"
+        cat "$work/log"
+        exit 1
+    fi
+fi
+
+BASE_URL=$base HHOSIM=$HHOSIM node tests/bad/run.mjs >"$work/res" 2>&1
+rc=$?
+grep -E '^(PASS|FAIL): ' "$work/res"
+grep '^corpus: ' "$work/res"
+if [ "$rc" -ne 0 ] && ! grep -q '^FAIL: ' "$work/res"; then
+    echo "FAIL: tests/bad/run.mjs exited $rc"
+    tail -20 "$work/res"
+fi
+
+if [ -n "$pid" ]; then
+    if kill -0 "$pid" 2>/dev/null; then
+        echo "PASS: the daemon survived the corpus"
+    else
+        echo "FAIL: the daemon died during the corpus"
+    fi
+    kill -TERM "$pid"
+    wait "$pid"
+    rc=$?
+    pid=
+    [ "$rc" -eq 0 ] && echo "PASS: the daemon exits 0 on SIGTERM after the corpus" ||
+        echo "FAIL: daemon exit status $rc after the corpus"
+    if grep -q 'runtime error\|AddressSanitizer\|LeakSanitizer\|ERROR SUMMARY: [1-9]' "$work/log"; then
+        echo "FAIL: sanitizer or valgrind report from the daemon"
+        grep -B2 -A20 'runtime error\|Sanitizer\|ERROR SUMMARY' "$work/log" | head -80
+    fi
+    if grep -q ' 5[0-9][0-9] [0-9]* [0-9]*us$' "$work/log"; then
+        echo "FAIL: the daemon answered 5xx"
+        grep ' 5[0-9][0-9] [0-9]* [0-9]*us$' "$work/log" | head
+    fi
+fi
+exit 0
