@@ -1,6 +1,8 @@
 /* gtr15_run.c - Annex 2 over a cycle, owning its buffers (see gtr15_run.h). */
 #include "gtr15_run.h"
 
+#include "gtr15_cache.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,8 +17,11 @@ hs_status gtr15_run_cycle(const hs_gtr15_input *in, const hs_cycle *c, gtr15_run
     if (!r->v_kmh || !r->gear || !r->clutch || !r->work)
         return HS_E_NOMEM;
     hs_status st = hs_gtr15_speeds_from_cycle(c, r->v_kmh, d);
+    if (st != HS_OK || gtr15_cache_get(in, c, r->gear, r->clutch, &r->s))
+        return st;
+    st = hs_gtr15_run(in, r->v_kmh, c->n, r->work, ws, r->gear, r->clutch, &r->s, d);
     if (st == HS_OK)
-        st = hs_gtr15_run(in, r->v_kmh, c->n, r->work, ws, r->gear, r->clutch, &r->s, d);
+        gtr15_cache_put(in, c, r->gear, r->clutch, &r->s);
     return st;
 }
 
