@@ -479,11 +479,14 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             if (f_brake < 0.0)
                 f_brake = 0.0;
             a = (f_av - f_brake) / x.m_v;
-            if (vs + a * h < 0.0) {
+            v1 = vs + a * h;
+            if (v1 < 0.0) {
+                /* the brakes stop the car within the step, and no further (v1 set, not
+                 * computed: vs + (-vs / h) h may round below 0) */
                 a = -vs / h;
                 f_brake = f_av - x.m_v * a;
+                v1 = 0.0;
             }
-            v1 = vs + a * h;
             if (mode == CL_SLIP) {
                 double wc1 = kr * v1;
                 loss_p = (t_cl - hs_gearbox_out(x.eta, drag, t_cl)) * 0.5 * (w_c + wc1);
