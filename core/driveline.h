@@ -37,6 +37,36 @@ static inline double hs_road_load(const hs_vehicle *v, double v_ms, double grade
            mg * sin_t;
 }
 
+/* Road load with the vehicle's constants folded once per run (hs_road_prep): the same
+ * law as hs_road_load, for the simulation's inner loop. */
+typedef struct hs_road_k {
+    double aero;   /* 0.5 rho Cd A, kg/m */
+    double mg;     /* m g0, N */
+    double c0, c1; /* rolling coefficient, -, and its speed term, s/m */
+} hs_road_k;
+
+static inline void hs_road_prep(const hs_vehicle *v, hs_road_k *k)
+{
+    k->aero = 0.5 * v->air_density_kg_m3 * v->cd * v->frontal_area_m2;
+    k->mg = v->mass_kg * HS_G0;
+    k->c0 = v->rolling_coeff;
+    k->c1 = v->rolling_coeff_v_s_m;
+}
+
+static inline double hs_road_k_eval(const hs_road_k *k, double v_ms, double grade)
+{
+    double mg_cos = k->mg, mg_sin = 0.0;
+    if (grade != 0.0) {
+        double c = k->mg / sqrt(1.0 + grade * grade);
+        mg_cos = c;
+        mg_sin = grade * c;
+    }
+    double roll = mg_cos * (k->c0 + k->c1 * v_ms);
+    if (v_ms < HS_V_ROLL_EPS)
+        roll *= v_ms * (1.0 / HS_V_ROLL_EPS);
+    return k->aero * v_ms * v_ms + roll + mg_sin;
+}
+
 /* Gearbox output torque over G (N m, i.e. referred to the input) for input torque t_in. */
 static inline double hs_gearbox_out(double eta, double drag, double t_in)
 {
@@ -48,6 +78,13 @@ static inline double hs_gearbox_in(double eta, double drag, double y)
 {
     double x = y + drag;
     return x >= 0.0 ? x / eta : x / (2.0 - eta);
+}
+
+/* The same with the reciprocals inv_eta = 1/eta and inv_eta_o = 1/(2 - eta) folded once. */
+static inline double hs_gearbox_in_r(double inv_eta, double inv_eta_o, double drag, double y)
+{
+    double x = y + drag;
+    return x * (x >= 0.0 ? inv_eta : inv_eta_o);
 }
 
 #endif

@@ -26,6 +26,13 @@ static inline double hs_driver_accel(const hs_driver *d, double a_ff, double e, 
            HS_DRIVER_KD * (e - d->e_prev) / dt;
 }
 
+/* The same with inv_dt = 1/dt (one division per step less in the inner loop). */
+static inline double hs_driver_accel_r(const hs_driver *d, double a_ff, double e, double inv_dt)
+{
+    return a_ff + HS_DRIVER_KP * e + HS_DRIVER_KI * d->integ +
+           HS_DRIVER_KD * (e - d->e_prev) * inv_dt;
+}
+
 /* After the step: integrate e unless the actuator saturated in the direction of e
  * (sat = +1 engine at full load or clutch open, -1 nothing left to brake, 0 free). */
 static inline void hs_driver_update(hs_driver *d, double e, double dt, int sat)

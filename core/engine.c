@@ -5,6 +5,8 @@ void hs_engine_prep(const hs_vehicle *v, hs_engine *e)
 {
     const double pi = 3.14159265358979323846;
     e->vd_4pi = v->displacement_m3 / (4.0 * pi);
+    e->inv_vd_4pi = 4.0 * pi / v->displacement_m3;
+    e->fuel_k = e->vd_4pi / v->fuel_lhv_j_kg;
     e->cm_per_w = v->stroke_m / pi;
     e->e00 = v->willans_e00;
     e->e01 = v->willans_e01;
@@ -28,6 +30,8 @@ void hs_fl_tab_init(const hs_vehicle *v, hs_fl_tab *f)
     f->w0 = v->fl_speed_rads[0];
     double h = (v->fl_speed_rads[v->n_fl - 1] - f->w0) / HS_FL_CELLS;
     f->inv_h = 1.0 / h;
+    for (int j = 0; j + 1 < f->n; j++)
+        f->k[j] = (f->t[j + 1] - f->t[j]) / (f->w[j + 1] - f->w[j]);
     int i = 0;
     for (int c = 0; c < HS_FL_CELLS; c++) {
         double wc = f->w0 + c * h;

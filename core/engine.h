@@ -19,6 +19,8 @@
 
 typedef struct hs_engine {
     double vd_4pi;        /* V_d / (4 pi), m^3: torque per mep */
+    double inv_vd_4pi;    /* 4 pi / V_d, 1/m^3: mep per torque */
+    double fuel_k;        /* V_d / (4 pi LHV), m^3 kg/J: fuel flow per (p_ma omega) */
     double cm_per_w;      /* S / pi, m: mean piston speed per rad/s */
     double e00, e01, e02, e10, e11;
     double pl0, pl1, pl2;
@@ -35,6 +37,7 @@ typedef struct hs_fl_tab {
     const double *w, *t;  /* the vehicle's curve */
     int n;
     double w0, inv_h;
+    double k[HS_VEHICLE_MAX_FL];  /* slope of each segment, N m s/rad (no division per lookup) */
     unsigned char seg[HS_FL_CELLS];
 } hs_fl_tab;
 
@@ -52,7 +55,7 @@ static inline double hs_fl_eval(const hs_fl_tab *f, double w)
     int i = f->seg[c];
     while (w > f->w[i + 1])
         i++;
-    return f->t[i] + (w - f->w[i]) / (f->w[i + 1] - f->w[i]) * (f->t[i + 1] - f->t[i]);
+    return f->t[i] + (w - f->w[i]) * f->k[i];
 }
 
 /* Fold v's engine parameters into *e. */
@@ -95,8 +98,8 @@ static inline double hs_engine_pma(const hs_engine *e, double w, double mep, dou
 /* Fuel mass flow (kg/s) for brake torque t (N m) at speed w (rad/s), pumping mep p_pump. */
 static inline double hs_engine_fuel(const hs_engine *e, double w, double t, double p_pump)
 {
-    double pma = hs_engine_pma(e, w, t / e->vd_4pi, p_pump);
-    return pma * w * e->vd_4pi / e->lhv;
+    double pma = hs_engine_pma(e, w, t * e->inv_vd_4pi, p_pump);
+    return pma * w * e->fuel_k;
 }
 
 /* Brake torque (N m) with the fuel cut off: friction and pumping only (negative). */
@@ -107,19 +110,26 @@ static inline double hs_engine_motoring(const hs_engine *e, double w, double p_p
 
 /* Smoke-limited torque (N m): the most fuel the trapped air burns at lambda_min. The
  * trapped air per cycle is eta_v p_im V_d / (R T_im), so p_ma,max does not depend on
- * speed. +INFINITY when the limit is off. */
-static inline double hs_engine_smoke(const hs_engine *e, double w, double p_im, double t_im,
-                                     double p_pump)
+ * speed; p_over_t = p_im / T_im (Pa/K). +INFINITY when the limit is off. */
+static inline double hs_engine_smoke_r(const hs_engine *e, double w, double p_over_t,
+                                       double p_pump)
 {
     if (e->pma_smoke_k <= 0.0)
         return INFINITY;
-    double pma = e->pma_smoke_k * p_im / t_im;
+    double pma = e->pma_smoke_k * p_over_t;
     double cm = e->cm_per_w * w;
     double e0 = e->e00 + (e->e01 + e->e02 * cm) * cm;
     double e1 = e->e10 + e->e11 * cm;
-    if (e1 > 0.0 && pma > e0 / (2.0 * e1))
+    if (e1 > 0.0 && 2.0 * e1 * pma > e0) /* beyond the vertex e0 / (2 e1): no more torque */
         pma = e0 / (2.0 * e1);
     return hs_engine_mep(e, w, pma, p_pump) * e->vd_4pi;
+}
+
+/* The same from the intake state p_im (Pa), t_im (K). */
+static inline double hs_engine_smoke(const hs_engine *e, double w, double p_im, double t_im,
+                                     double p_pump)
+{
+    return hs_engine_smoke_r(e, w, p_im / t_im, p_pump);
 }
 
 #endif
