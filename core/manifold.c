@@ -52,56 +52,16 @@ void hs_psi_tab_init(hs_psi_tab *t, double kappa)
 double hs_intake_step(double *p, double *t, double vol, double r, double kappa, double dt,
                       double cond, double p_src, double t_src, double c_cyl, double *mdot_in)
 {
-    double p0 = *p, t0 = *t;
-    double t_in = p_src >= p0 ? t_src : t0;
-    double g = dt * kappa * r / vol;
-    /* implicit in p: p1 = p0 + g (cond (p_src - p1) t_in - c_cyl p1); mdot_out T = c_cyl p */
-    double p1 = (p0 + g * cond * p_src * t_in) / (1.0 + g * (cond * t_in + c_cyl));
-    double mi = cond * (p_src - p1);
-    double mo = c_cyl * p1 / t0;
-    double in = mi > 0.0 ? mi : 0.0;
-    double out = mo + (mi < 0.0 ? -mi : 0.0);
-    double k = dt * r * t0 / (p1 * vol); /* dt / m */
-    *t = (t0 + k * kappa * in * t_src) / (1.0 + k * (in + (kappa - 1.0) * out));
-    *p = p1;
-    *mdot_in = mi;
-    return mo;
+    hs_intake_k k;
+    hs_intake_prep(&k, vol, r, kappa, dt, cond);
+    return hs_intake_k_step(&k, p, t, 1.0 / *t, p_src, t_src, c_cyl, mdot_in);
 }
 
 double hs_exhaust_step(double *p, double *t, double vol, double r, double kappa, double dt,
                        double mdot_in, double t_in, double cda, double p_down,
                        const hs_psi_tab *psi)
 {
-    double p0 = *p, t0 = *t;
-    double c = cda / sqrt(r * t0);
-    double g = dt * kappa * r / vol;
-    /* implicit Euler in p, p1 = p0 + g (mdot_in t_in - mo(p1) t0), by Newton from p0: the
-     * first iterate is the linearly implicit step; more only after a large pressure drop
-     * (a sudden loss of inflow can overshoot the convex outflow law), at most 4 */
-    double p1 = p0, mo = 0.0, dmo = 0.0;
-    for (int it = 0; it < 4; it++) {
-        double pi = p_down / p1, dpsi;
-        double ps = hs_psi_eval(psi, pi, &dpsi);
-        mo = c * p1 * ps;
-        dmo = c * (ps - pi * dpsi); /* d(p Psi(p_down/p))/dp */
-        double res = p1 - p0 - g * (mdot_in * t_in - mo * t0);
-        double step = res / (1.0 + g * t0 * dmo);
-        double pn = p1 - step;
-        if (pn < 0.5 * p1)
-            pn = 0.5 * p1;
-        p1 = pn;
-        /* the linearly implicit step is accurate unless it dropped far towards p_down */
-        if (it == 0 && p1 > p0 - 0.3 * (p0 - p_down))
-            break;
-        if (fabs(step) < 1e-6 * p0)
-            break;
-    }
-    /* mass conserved in the step: the outflow that the pressure update used */
-    mo = (mdot_in * t_in - (p1 - p0) / g) / t0;
-    double k = dt * r * t0 / (p1 * vol); /* dt / m */
-    double in = mdot_in > 0.0 ? mdot_in : 0.0;
-    double out = mo > 0.0 ? mo : 0.0;
-    *t = (t0 + k * kappa * in * t_in) / (1.0 + k * (in + (kappa - 1.0) * out));
-    *p = p1;
-    return mo;
+    hs_exhaust_k k;
+    hs_exhaust_prep(&k, vol, r, kappa, dt, p_down, psi);
+    return hs_exhaust_k_step(&k, p, t, 1.0 / *t, 1.0 / sqrt(r * *t), mdot_in, t_in, cda);
 }

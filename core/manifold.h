@@ -84,6 +84,134 @@ static inline double hs_psi_eval(const hs_psi_tab *t, double pi, double *dpsi)
     return psi;
 }
 
+/* The steps below, with the constants of one volume and one step length folded once
+ * (hs_intake_prep, hs_exhaust_prep), so that the simulation's inner loop runs them
+ * inline. Each temperature update is written over the common denominator p1 (one
+ * division instead of two in a row: the step is latency-bound by its chain of divisions),
+ * and everything that depends only on the state at the start of the step (1/T0,
+ * 1/sqrt(R T0), the orifice at p0) is computed off that chain. */
+typedef struct hs_intake_k {
+    double g;        /* dt kappa R / V, Pa s/(kg K): pressure change per (mdot T) */
+    double kdt;      /* dt R / V, Pa s/(kg K): dt / m = kdt T / p */
+    double kappa, km1; /* kappa, kappa - 1 */
+    double cond;     /* conductance from the source, kg/(s Pa) */
+} hs_intake_k;
+
+typedef struct hs_exhaust_k {
+    double g, inv_g; /* dt kappa R / V, Pa s/(kg K), and its reciprocal */
+    double kdt;      /* dt R / V, Pa s/(kg K) */
+    double kappa, km1;
+    double p_down;   /* downstream pressure of the orifice, Pa */
+    const hs_psi_tab *psi;
+} hs_exhaust_k;
+
+static inline void hs_intake_prep(hs_intake_k *k, double vol, double r, double kappa,
+                                  double dt, double cond)
+{
+    k->g = dt * kappa * r / vol;
+    k->kdt = dt * r / vol;
+    k->kappa = kappa;
+    k->km1 = kappa - 1.0;
+    k->cond = cond;
+}
+
+static inline void hs_exhaust_prep(hs_exhaust_k *k, double vol, double r, double kappa,
+                                   double dt, double p_down, const hs_psi_tab *psi)
+{
+    k->g = dt * kappa * r / vol;
+    k->inv_g = 1.0 / k->g;
+    k->kdt = dt * r / vol;
+    k->kappa = kappa;
+    k->km1 = kappa - 1.0;
+    k->p_down = p_down;
+    k->psi = psi;
+}
+
+/* Intake step (see hs_intake_step); inv_t0 = 1 / *t. */
+static inline double hs_intake_k_step(const hs_intake_k *k, double *p, double *t, double inv_t0,
+                                      double p_src, double t_src, double c_cyl,
+                                      double *mdot_in)
+{
+    double p0 = *p, t0 = *t;
+    double t_in = p_src >= p0 ? t_src : t0;
+    double gc = k->g * k->cond;
+    /* implicit in p: p1 = p0 + g (cond (p_src - p1) t_in - c_cyl p1); mdot_out T = c_cyl p */
+    double num = p0 + gc * p_src * t_in, den = 1.0 + gc * t_in + k->g * c_cyl; /* den >= 1 */
+    double p1 = num / den;
+    double mi = k->cond * (p_src - p1);
+    double mo = c_cyl * p1 * inv_t0;
+    /* implicit in T with dt/m = kdt T0 / p1, numerator and denominator times p1 den = num,
+     * the flows times den: the division for T does not wait for the one for p1 */
+    double mi_d = k->cond * (p_src * den - num), mo_d = c_cyl * num * inv_t0;
+    double in_d = mi_d > 0.0 ? mi_d : 0.0;
+    double out_d = mo_d + (mi_d < 0.0 ? -mi_d : 0.0);
+    double kt = k->kdt * t0;
+    *t = (t0 * num + kt * k->kappa * in_d * t_src) / (num + kt * (in_d + k->km1 * out_d));
+    *p = p1;
+    *mdot_in = mi;
+    return mo;
+}
+
+/* Exhaust step (see hs_exhaust_step); inv_t0 = 1 / *t, inv_sqrt_rt0 = 1 / sqrt(R *t). */
+static inline double hs_exhaust_k_step(const hs_exhaust_k *k, double *p, double *t,
+                                       double inv_t0, double inv_sqrt_rt0, double mdot_in,
+                                       double t_in, double cda)
+{
+    double p0 = *p, t0 = *t;
+    double c = cda * inv_sqrt_rt0;
+    double g = k->g, gt0 = g * t0, src = mdot_in * t_in;
+    /* implicit Euler in p, p1 = p0 + g (mdot_in t_in - mo(p1) t0), by Newton from p0: the
+     * first iterate is the linearly implicit step; more only after a large pressure drop
+     * (a sudden loss of inflow can overshoot the convex outflow law), at most 4. The first
+     * iterate's orifice terms depend on p0 only (off the chain of the step). */
+    double pi = k->p_down / p0, dpsi;
+    double ps = hs_psi_eval(k->psi, pi, &dpsi);
+    double res = -g * (src - c * (p0 * ps) * t0);
+    double den = 1.0 + gt0 * c * (ps - pi * dpsi); /* >= 1: Psi falls with pi, ps - pi dpsi
+                                                      >= 0 in every zone */
+    double step = res / den;
+    double p1 = p0 - step;
+    double kt = k->kdt * t0, in = mdot_in > 0.0 ? mdot_in : 0.0;
+    if (p1 >= 0.5 * p0 && (p1 > p0 - 0.3 * (p0 - k->p_down) || fabs(step) < 1e-6 * p0)) {
+        /* the linearly implicit step, accurate unless it dropped far towards p_down (the
+         * usual case): p1 = (p0 den - res) / den, and T over that same denominator (the
+         * outflow times den), so that the division for T does not wait for p1's */
+        double pd = p0 * den - res;
+        double mo_d = (src * den + res * k->inv_g) * inv_t0;
+        double out_d = mo_d > 0.0 ? mo_d : 0.0;
+        *t = (t0 * pd + kt * k->kappa * in * t_in * den) /
+             (pd + kt * (in * den + k->km1 * out_d));
+        *p = p1;
+        return (src - (p1 - p0) * k->inv_g) * inv_t0;
+    }
+    if (p1 < 0.5 * p0)
+        p1 = 0.5 * p0;
+    /* the linearly implicit step is accurate unless it dropped far towards p_down */
+    if (!(p1 > p0 - 0.3 * (p0 - k->p_down)) && !(fabs(step) < 1e-6 * p0)) {
+        for (int it = 1; it < 4; it++) {
+            pi = k->p_down / p1;
+            ps = hs_psi_eval(k->psi, pi, &dpsi);
+            double mo = c * p1 * ps;
+            double dmo = c * (ps - pi * dpsi); /* d(p Psi(p_down/p))/dp */
+            res = p1 - p0 - g * (src - mo * t0);
+            step = res / (1.0 + gt0 * dmo);
+            double pn = p1 - step;
+            if (pn < 0.5 * p1)
+                pn = 0.5 * p1;
+            p1 = pn;
+            if (fabs(step) < 1e-6 * p0)
+                break;
+        }
+    }
+    /* mass conserved in the step: the outflow that the pressure update used */
+    double mo = (src - (p1 - p0) * k->inv_g) * inv_t0;
+    double out = mo > 0.0 ? mo : 0.0;
+    /* implicit in T with dt/m = kdt T0 / p1, numerator and denominator times p1 */
+    *t = (t0 * p1 + kt * k->kappa * in * t_in) / (p1 + kt * (in + k->km1 * out));
+    *p = p1;
+    return mo;
+}
+
 /* Intake manifold step (implicit, see above). Inflow mdot_in = cond (p_src - p) at T_src
  * (reverse flow leaves at T); outflow to the cylinders mdot_cyl = c_cyl p / T (speed-
  * density, c_cyl = eta_v V_d omega / (4 pi R)). Updates *p, *t; returns the cylinder flow
