@@ -59,43 +59,125 @@ size_t hs_sim_output_points(const hs_cycle *c, const hs_sim_opts *o)
     return (size_t)floor(dur / o->interval_s + 1e-9) + 1;
 }
 
-/* Everything fixed for one run. */
+/* Everything fixed for one run. Reciprocals of the per-run constants are folded here so
+ * that the inner loop divides only by quantities that change (docs/model.md, Performance). */
 typedef struct ctx {
     const hs_vehicle *v;
     const hs_cycle *c;
     const signed char *gears; /* prescribed gears or NULL */
     hs_engine eng;
     hs_fl_tab fl;
+    hs_gear_rule_k rule;
+    hs_road_k road;
     hs_psi_tab psi;
     hs_tab pow_c;     /* (p_c / p_amb)^((k-1)/k), compressor */
     hs_tab pow_t;     /* (1 - X)^(k_e / (k_e - 1)): turbine pressure ratio for work share X */
     double x_max;     /* largest X (p_em = 5 p_amb) */
     double m_v;       /* vehicle translating + wheel inertia as mass, kg */
+    double inv_m_v;   /* 1/m_v, 1/kg */
     double j_e;       /* engine + gearbox input inertia, kg m^2 */
     double eta;       /* gearbox x final drive */
+    double inv_eta, inv_eta_o; /* 1/eta and 1/(2 - eta): gearbox inverse in traction, overrun */
     double p_el;      /* electrical load, W */
+    double p_alt;     /* p_el / alternator efficiency: alternator shaft power, W */
     double c_cyl_w;   /* eta_v V_d / (4 pi R): cylinder flow per (w p / T) */
-    double cp_air;
+    double kr[HS_VEHICLE_MAX_GEARS + 1];     /* G / r: engine speed per vehicle speed, 1/m */
+    double inv_kr[HS_VEHICLE_MAX_GEARS + 1]; /* r / G, m */
+    double inv_spd;   /* 1 / (boost_speed_full - idle), s/rad */
+    double inv_p_amb; /* 1/Pa */
+    double inv_ce;    /* 1 / compressor efficiency */
+    double eo_k;      /* exh_heat_share LHV / cp_exh, K: engine-out rise per fuel/flow share */
+    double comp_k;    /* cp_air T_amb / compressor efficiency, J/kg: compressor power per
+                         (flow x (pressure ratio^((k-1)/k) - 1)) */
+    double xs_k;      /* 1 / (cp_exh turbine efficiency), kg K/J */
+    double sqrt_r_em; /* sqrt(R_exh), sqrt(J/(kg K)) */
+    double inv_r_em;  /* 1 / R_exh, kg K/J */
 } ctx;
 
-static double gear_total(const hs_vehicle *v, int g)
+/* Constants of one step length h (the step is o->dt_s but for a shorter last step). */
+typedef struct stepk {
+    double h, inv_h;
+    double lag;       /* h / (tau_boost + h): implicit first-order lag of the boost source */
+    double gov_a;     /* h / J_e, rad/(N m s) */
+    double gov_inv;   /* 1 / (1 + h kp / J_e): implicit idle governor */
+    hs_intake_k im;
+    hs_exhaust_k em;
+} stepk;
+
+static void stepk_init(const ctx *x, stepk *k, double h)
 {
-    return v->gear_ratio[g - 1] * v->final_drive_ratio;
+    const hs_vehicle *v = x->v;
+    k->h = h;
+    k->inv_h = 1.0 / h;
+    k->lag = h / (v->boost_tau_s + h);
+    k->gov_a = h / x->j_e;
+    k->gov_inv = 1.0 / (1.0 + h * v->idle_gov_kp_nm_s / x->j_e);
+    hs_intake_prep(&k->im, v->v_im_m3, v->r_air_j_kgk, v->kappa_air, h,
+                   v->intake_conductance_kg_s_pa);
+    hs_exhaust_prep(&k->em, v->v_em_m3, v->r_exh_j_kgk, v->kappa_exh, h, v->p_amb_pa, &x->psi);
+}
+
+/* The reference trace for a time that only moves forwards: hs_cycle_interval and
+ * hs_cycle_speed_at (cycle.c) inlined into the loop, with the slope of the current
+ * interval kept (one division per trace interval instead of one per step). */
+typedef struct trace {
+    size_t i;        /* interval [t_i, t_i+1) of the last lookup */
+    size_t k_i;      /* interval the slope belongs to, or (size_t)-1 */
+    double k;        /* (v_i+1 - v_i) / (t_i+1 - t_i), m/s^2 */
+} trace;
+
+static inline size_t trace_interval(const hs_cycle *c, double t, trace *r)
+{
+    size_t i = r->i;
+    while (i + 2 < c->n && t >= c->t_s[i + 1])
+        i++;
+    r->i = i;
+    return i;
+}
+
+static inline double trace_speed_at(const hs_cycle *c, double t, trace *r)
+{
+    if (t <= c->t_s[0])
+        return c->v_ms[0];
+    if (t >= c->t_s[c->n - 1])
+        return c->v_ms[c->n - 1];
+    size_t i = trace_interval(c, t, r);
+    if (i != r->k_i) {
+        r->k_i = i;
+        r->k = (c->v_ms[i + 1] - c->v_ms[i]) / (c->t_s[i + 1] - c->t_s[i]);
+    }
+    return c->v_ms[i] + (t - c->t_s[i]) * r->k;
 }
 
 /* min and max of the trace over [t - BAND_T_S, t + BAND_T_S] (linear trace: the ends
- * and the points in between). *hint: interval holding t - BAND_T_S, moved forwards. */
-static void band_at(const hs_cycle *c, double t, size_t *hint, double *lo, double *hi)
+ * and the points in between), for a t that only moves forwards. The slopes of the two
+ * end intervals are kept: each trace interval costs one division, not one per step. */
+typedef struct band {
+    size_t i;            /* interval holding t - BAND_T_S */
+    size_t ka_i, kb_i;   /* intervals of the kept slopes, (size_t)-1 = none */
+    double ka, kb;       /* their slopes, m/s^2 */
+} band;
+
+static inline double band_slope(const hs_cycle *c, size_t m, size_t *km, double *k)
+{
+    if (*km != m) {
+        *km = m;
+        *k = (c->v_ms[m + 1] - c->v_ms[m]) / (c->t_s[m + 1] - c->t_s[m]);
+    }
+    return *k;
+}
+
+static inline void band_at(const hs_cycle *c, double t, band *b, double *lo, double *hi)
 {
     const double *ts = c->t_s, *vs = c->v_ms;
     size_t last = c->n - 1;
     double ta = t - BAND_T_S, tb = t + BAND_T_S;
-    size_t i = *hint;
+    size_t i = b->i;
     while (i + 1 < last && ts[i + 1] <= ta)
         i++;
-    *hint = i;
+    b->i = i;
     double va = ta <= ts[0] ? vs[0]
-                            : vs[i] + (ta - ts[i]) / (ts[i + 1] - ts[i]) * (vs[i + 1] - vs[i]);
+                            : vs[i] + (ta - ts[i]) * band_slope(c, i, &b->ka_i, &b->ka);
     double mn = va, mx = va;
     size_t j = i + 1;
     for (; j <= last && ts[j] < tb; j++) {
@@ -105,8 +187,7 @@ static void band_at(const hs_cycle *c, double t, size_t *hint, double *lo, doubl
             mx = vs[j];
     }
     double vb = j > last ? vs[last]
-                         : vs[j - 1] + (tb - ts[j - 1]) / (ts[j] - ts[j - 1]) *
-                                           (vs[j] - vs[j - 1]);
+                         : vs[j - 1] + (tb - ts[j - 1]) * band_slope(c, j - 1, &b->kb_i, &b->kb);
     if (vb < mn)
         mn = vb;
     if (vb > mx)
@@ -131,55 +212,71 @@ typedef struct gas {
     double p_c, p_im, t_im, p_em, t_em;
 } gas;
 
-static void gas_step(const ctx *x, gas *g, double dt, double w, double t_e, double t_fl,
-                     double mdot_f, double *mdot_air)
+/* Quantities of the gas state at the start of a step: computed before the engine and
+ * vehicle part, they leave the step's dependent chain (fuel -> exhaust flow -> VGT ->
+ * exhaust pressure), which bounds the step's latency. */
+typedef struct gas0 {
+    double inv_t_im, inv_t_em, sqrt_rt_em, inv_sqrt_rt_em;
+} gas0;
+
+static inline void gas_pre(const ctx *x, const gas *g, gas0 *z)
+{
+    z->inv_t_im = 1.0 / g->t_im;
+    z->inv_t_em = 1.0 / g->t_em;
+    z->sqrt_rt_em = x->sqrt_r_em * sqrt(g->t_em);
+    z->inv_sqrt_rt_em = z->sqrt_rt_em * z->inv_t_em * x->inv_r_em; /* sqrt(RT) / (RT) */
+}
+
+static inline void gas_step(const ctx *x, const stepk *k, gas *g, const gas0 *z, double w,
+                            double t_e, double inv_t_fl, double mdot_f)
 {
     const hs_vehicle *v = x->v;
-    double load = t_fl > 0.0 ? t_e / t_fl : 0.0;
+    double load = t_e * inv_t_fl;
     load = load < 0.0 ? 0.0 : (load > 1.0 ? 1.0 : load);
-    double spd = (w - v->idle_speed_rads) / (v->boost_speed_full_rads - v->idle_speed_rads);
+    double spd = (w - v->idle_speed_rads) * x->inv_spd;
     spd = spd < 0.0 ? 0.0 : (spd > 1.0 ? 1.0 : spd);
     double p_ref = v->p_amb_pa + v->boost_dp_max_pa * load * spd;
-    g->p_c += (p_ref - g->p_c) * dt / (v->boost_tau_s + dt); /* implicit first-order lag */
+    g->p_c += (p_ref - g->p_c) * k->lag; /* implicit first-order lag */
 
-    double pr = hs_tab_eval(&x->pow_c, g->p_c / v->p_amb_pa, NULL) - 1.0;
-    double t_c = v->t_amb_k * (1.0 + pr / v->compressor_eff);
+    double pr = hs_tab_eval(&x->pow_c, g->p_c * x->inv_p_amb, NULL) - 1.0;
+    double t_c = v->t_amb_k * (1.0 + pr * x->inv_ce);
     double t_ic = t_c - v->intercooler_eff * (t_c - v->t_amb_k);
 
     double mdot_c;
-    double mcyl = hs_intake_step(&g->p_im, &g->t_im, v->v_im_m3, v->r_air_j_kgk, v->kappa_air,
-                                 dt, v->intake_conductance_kg_s_pa, g->p_c, t_ic,
-                                 x->c_cyl_w * w, &mdot_c);
-    *mdot_air = mcyl;
+    double mcyl = hs_intake_k_step(&k->im, &g->p_im, &g->t_im, z->inv_t_im, g->p_c, t_ic,
+                                   x->c_cyl_w * w, &mdot_c);
     double mdot_e = mcyl + mdot_f;
     double t_eo = g->t_im;
     if (mdot_e > 0.0)
-        t_eo += v->exh_heat_share * mdot_f * v->fuel_lhv_j_kg / (mdot_e * v->cp_exh_j_kgk);
+        t_eo += x->eo_k * mdot_f / mdot_e;
 
     /* VGT: the area for which the turbine's power equals the compressor's */
     double area = v->exh_orifice_area_m2;
     /* quasi-steady turbocharger: the compressor delivers the engine's flow (the transient
      * filling of the intake volume would make the VGT chatter without changing energy) */
     (void)mdot_c;
-    double p_comp = mcyl * x->cp_air * v->t_amb_k * pr / v->compressor_eff;
+    double p_comp = x->comp_k * mcyl * pr;
     if (p_comp > 0.0 && mdot_e > 0.0) {
-        double xs = p_comp / (mdot_e * v->cp_exh_j_kgk * g->t_em * v->turbine_eff);
+        double xs = p_comp * x->xs_k / (mdot_e * g->t_em);
         if (xs >= x->x_max) {
             area = v->exh_orifice_area_min_m2;
         } else {
             double pi_t = hs_tab_eval(&x->pow_t, 1.0 - xs, NULL);
             double dpsi;
             double psi = hs_psi_eval(&x->psi, pi_t, &dpsi);
-            double flow_open = area * v->p_amb_pa / pi_t / sqrt(v->r_exh_j_kgk * g->t_em) * psi;
-            if (flow_open > mdot_e) {
-                area *= mdot_e / flow_open;
+            /* the open area passes area p_amb / pi_t psi / sqrt(R T) (orifice law at the
+             * turbine's pressure ratio); when that exceeds the exhaust flow the vanes close
+             * to the area passing it, mdot_e pi_t sqrt(R T) / (p_amb psi): one division */
+            double num = mdot_e * pi_t * z->sqrt_rt_em, den = v->p_amb_pa * psi;
+            if (area * den > num) {
+                area = num / den;
                 if (area < v->exh_orifice_area_min_m2)
                     area = v->exh_orifice_area_min_m2;
             }
         }
     }
-    hs_exhaust_step(&g->p_em, &g->t_em, v->v_em_m3, v->r_exh_j_kgk, v->kappa_exh, dt, mdot_e,
-                    t_eo, area, v->p_amb_pa, &x->psi);
+    hs_exhaust_k_step(&k->em, &g->p_em, &g->t_em, z->inv_t_em, z->inv_sqrt_rt_em, mdot_e, t_eo,
+                      area);
 }
 
 static hs_status check_opts(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
@@ -254,6 +351,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     x.gears = o->gear ? o->gear : c->gear;
     hs_engine_prep(v, &x.eng);
     hs_fl_tab_init(v, &x.fl);
+    hs_gear_rule_prep(v, &x.fl, &x.rule);
+    hs_road_prep(v, &x.road);
     hs_psi_tab_init(&x.psi, v->kappa_exh);
     hs_tab_pow(&x.pow_c, 1.0, 1.0 + (v->boost_dp_max_pa + 1e4) / v->p_amb_pa,
                (v->kappa_air - 1.0) / v->kappa_air);
@@ -261,17 +360,37 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     x.x_max = 1.0 - pow(0.2, ye);
     hs_tab_pow(&x.pow_t, 1.0 - x.x_max, 1.0, 1.0 / ye);
     x.m_v = v->mass_kg + v->wheel_inertia_kgm2 / (v->wheel_radius_m * v->wheel_radius_m);
+    x.inv_m_v = 1.0 / x.m_v;
     x.j_e = v->engine_inertia_kgm2 + v->gearbox_inertia_kgm2;
     x.eta = v->gearbox_eff * v->final_drive_eff;
+    x.inv_eta = 1.0 / x.eta;
+    x.inv_eta_o = 1.0 / (2.0 - x.eta);
     x.p_el = v->electrical_load_w + o->extra_electrical_w;
+    x.p_alt = x.p_el / v->alternator_eff;
     x.c_cyl_w = v->eta_vol * v->displacement_m3 / (4.0 * 3.14159265358979323846 *
                                                     v->r_air_j_kgk);
-    x.cp_air = v->kappa_air * v->r_air_j_kgk / (v->kappa_air - 1.0);
-    const double r = v->wheel_radius_m, lhv = v->fuel_lhv_j_kg;
+    x.kr[0] = x.inv_kr[0] = 0.0;
+    for (int i = 1; i <= v->n_gears; i++) {
+        x.kr[i] = v->gear_ratio[i - 1] * v->final_drive_ratio / v->wheel_radius_m;
+        x.inv_kr[i] = v->wheel_radius_m / (v->gear_ratio[i - 1] * v->final_drive_ratio);
+    }
+    x.inv_spd = 1.0 / (v->boost_speed_full_rads - v->idle_speed_rads);
+    x.inv_p_amb = 1.0 / v->p_amb_pa;
+    x.inv_ce = 1.0 / v->compressor_eff;
+    x.eo_k = v->exh_heat_share * v->fuel_lhv_j_kg / v->cp_exh_j_kgk;
+    double cp_air = v->kappa_air * v->r_air_j_kgk / (v->kappa_air - 1.0);
+    x.comp_k = cp_air * v->t_amb_k / v->compressor_eff;
+    x.xs_k = 1.0 / (v->cp_exh_j_kgk * v->turbine_eff);
+    x.sqrt_r_em = sqrt(v->r_exh_j_kgk);
+    x.inv_r_em = 1.0 / v->r_exh_j_kgk;
+    const double lhv = v->fuel_lhv_j_kg;
+    stepk sk;
+    stepk_init(&x, &sk, o->dt_s);
 
     /* state */
     double t = c->t_s[0], t_end = c->t_s[c->n - 1];
-    size_t hint = 0, bhint = 0;
+    trace tr = {0, (size_t)-1, 0.0};
+    band bd = {0, (size_t)-1, (size_t)-1, 0.0, 0.0};
     double v_ref_next = c->v_ms[0];
     double vs = c->v_ms[0];
     double w = v->idle_speed_rads;
@@ -280,7 +399,6 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     hs_driver drv = {0.0, 0.0};
     double gov_i = 0.0;
     gas g = {v->p_amb_pa, v->p_amb_pa, v->t_amb_k, v->p_amb_pa, 450.0};
-    double mdot_air = 0.0;
 
     hs_sim_summary s = {0};
     double ke0 = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w;
@@ -291,7 +409,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     s.max_power_w = -INFINITY;
 
     {
-        double t_alt = x.p_el / (v->alternator_eff * w);
+        double t_alt = x.p_alt / w;
         double f0 = hs_engine_fuel(&x.eng, w, t_alt, 0.0);
         sample m = {t, vs, vs, 0, 0, w, t_alt, t_alt * w, f0, t_alt * w / (f0 * lhv)};
         if (series)
@@ -304,20 +422,25 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         double h = o->dt_s;
         if (t + h > t_end - 1e-9)
             h = t_end - t;
+        if (h != sk.h)
+            stepk_init(&x, &sk, h);
         double t1 = t + h;
-        size_t iv = hs_cycle_interval(c, t, &hint);
+        size_t iv = trace_interval(c, t, &tr);
         double v_ref0 = v_ref_next;
-        double v_ref1 = hs_cycle_speed_at(c, t1, &hint);
+        double v_ref1 = trace_speed_at(c, t1, &tr);
         v_ref_next = v_ref1;
         double grade = c->grade ? c->grade[iv] : 0.0;
-        double f_road = hs_road_load(v, vs, grade);
+        double f_road = hs_road_k_eval(&x.road, vs, grade);
         double e = v_ref0 - vs;
-        double a_des = hs_driver_accel(&drv, (v_ref1 - v_ref0) / h, e, h);
+        double a_ff = (v_ref1 - v_ref0) * sk.inv_h;
+        double a_des = hs_driver_accel_r(&drv, a_ff, e, sk.inv_h);
         double p_pump = g.p_em - g.p_im;
+        gas0 z;
+        gas_pre(&x, &g, &z);
+        double t_fl = hs_fl_eval(&x.fl, w); /* also the gear rule's, for the locked gear */
 
         /* 1. gear */
         int g_cmd;
-        double a_ff = (v_ref1 - v_ref0) / h;
         if (x.gears) {
             g_cmd = x.gears[iv];
         } else if (shift_left > 0.0) {
@@ -325,7 +448,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         } else {
             /* gear from the trace's demand, not the PID's: catching up must not shift */
             double f_rule = v_ref1 > 0.0 || vs > 0.5 ? x.m_v * a_ff + f_road : -1.0;
-            g_cmd = hs_gear_rule(v, &x.fl, mode == CL_OPEN ? 0 : gear, vs, f_rule, held);
+            g_cmd = hs_gear_rule_k_eval(&x.rule, mode == CL_OPEN ? 0 : gear, vs, f_rule, held,
+                                        w, t_fl);
             if (gear > 0 && mode != CL_OPEN && g_cmd == 0 && a_des > 0.0)
                 g_cmd = gear;
         }
@@ -345,7 +469,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         }
         if (shift_left > 0.0)
             shift_left -= h;
-        double kr = gear > 0 ? gear_total(v, gear) / r : 0.0;
+        double kr = x.kr[gear], inv_kr = x.inv_kr[gear];
         double w_c = kr * vs;
         if (mode == CL_OPEN && gear > 0 && shift_left <= 0.0) {
             if (w_c >= v->idle_speed_rads * STALL_SHARE && w > w_c * (1.0 + SNAP_SHARE)) {
@@ -357,31 +481,30 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
                 /* engine slower: stay open one more step, the governor rev-matches */
             } else if (w_c >= v->idle_speed_rads * STALL_SHARE) {
                 /* lock-up: momentum conserved, the kinetic energy lost goes to the clutch */
-                double j_v = x.m_v / (kr * kr);
+                double j_v = x.m_v * inv_kr * inv_kr;
                 double ws = (x.j_e * w + j_v * w_c) / (x.j_e + j_v);
                 double e0k = 0.5 * x.j_e * w * w + 0.5 * j_v * w_c * w_c;
                 s.driveline_loss_j += e0k - 0.5 * (x.j_e + j_v) * ws * ws;
                 w = ws;
-                vs = ws / kr;
+                vs = ws * inv_kr;
                 w_c = ws;
                 mode = CL_LOCK;
+                f_road = hs_road_k_eval(&x.road, vs, grade); /* at the new speed */
+                t_fl = hs_fl_eval(&x.fl, w);
             } else if (a_des > 0.0) {
                 mode = CL_SLIP;
             }
         }
         if (mode == CL_LOCK && w_c < v->idle_speed_rads * STALL_SHARE)
             mode = a_des > 0.0 ? CL_SLIP : CL_OPEN;
-        if (mode != CL_LOCK && mode != CL_OPEN)
-            f_road = hs_road_load(v, vs, grade);
-        f_road = hs_road_load(v, vs, grade);
 
         /* 3.-4. torques and the forward step */
         double w_alt = w > W_ALT_MIN ? w : W_ALT_MIN;
-        double t_alt = x.p_el / (v->alternator_eff * w_alt);
-        double t_fl = hs_fl_eval(&x.fl, w);
+        double t_alt = x.p_alt / w_alt;
+        double inv_t_fl = t_fl > 0.0 ? 1.0 / t_fl : 0.0; /* boost load share t_e / t_fl */
         double t_min = hs_engine_motoring(&x.eng, w, p_pump);
         double t_max = w >= v->rev_limit_rads ? t_min : t_fl;
-        double t_smoke = hs_engine_smoke(&x.eng, w, g.p_im, g.t_im, p_pump);
+        double t_smoke = hs_engine_smoke_r(&x.eng, w, g.p_im * z.inv_t_im, p_pump);
         if (t_smoke < t_max)
             t_max = t_smoke > t_min ? t_smoke : t_min;
         if (w >= v->rev_limit_rads)
@@ -390,8 +513,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         int sat = 0;
         if (mode == CL_LOCK) {
             double drag = v->gearbox_drag_nm + v->gearbox_drag_nm_s * w;
-            double y = (x.m_v * a_des + f_road) / kr;
-            double t_in = hs_gearbox_in(x.eta, drag, y);
+            double y = (x.m_v * a_des + f_road) * inv_kr;
+            double t_in = hs_gearbox_in_r(x.inv_eta, x.inv_eta_o, drag, y);
             double t_req = t_in + t_alt + x.j_e * kr * a_des;
             if (t_req > t_max) {
                 t_e = t_max;
@@ -437,8 +560,8 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
                 /* launch: hold the launch speed; engagement after a change: the gearbox's */
                 w_t = w_c > v->clutch_launch_speed_rads ? w_c : v->clutch_launch_speed_rads;
                 drag = v->gearbox_drag_nm + v->gearbox_drag_nm_s * w_c;
-                double y = (x.m_v * a_des + f_road) / kr;
-                t_cl = hs_gearbox_in(x.eta, drag, y);
+                double y = (x.m_v * a_des + f_road) * inv_kr;
+                t_cl = hs_gearbox_in_r(x.inv_eta, x.inv_eta_o, drag, y);
                 double cap = v->clutch_max_torque_nm;
                 double lim = t_max - t_alt;
                 if (lim < cap)
@@ -454,7 +577,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             } else {
                 int ng = gear > 0 ? gear : (x.gears ? next_gear(&x, iv) : 0);
                 if (ng > 0) {
-                    double ws = gear_total(v, ng) / r * vs;
+                    double ws = x.kr[ng] * vs;
                     if (ws > w_t)
                         w_t = ws < v->rev_limit_rads ? ws : v->rev_limit_rads;
                 }
@@ -463,11 +586,11 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             }
             double ff = t_alt + t_cl;
             double kp = v->idle_gov_kp_nm_s, ki = v->idle_gov_ki_nm;
-            w1 = (w + h / x.j_e * (kp * w_t + ki * gov_i)) / (1.0 + h * kp / x.j_e);
+            w1 = (w + sk.gov_a * (kp * w_t + ki * gov_i)) * sk.gov_inv;
             t_e = ff + kp * (w_t - w1) + ki * gov_i;
             if (t_e > t_max || t_e < t_min) {
                 t_e = t_e > t_max ? t_max : t_min;
-                w1 = w + h * (t_e - ff) / x.j_e;
+                w1 = w + sk.gov_a * (t_e - ff);
             } else {
                 gov_i += (w_t - w1) * h;
             }
@@ -478,12 +601,12 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             f_brake = f_av - x.m_v * a_des;
             if (f_brake < 0.0)
                 f_brake = 0.0;
-            a = (f_av - f_brake) / x.m_v;
+            a = (f_av - f_brake) * x.inv_m_v;
             v1 = vs + a * h;
             if (v1 < 0.0) {
                 /* the brakes stop the car within the step, and no further (v1 set, not
                  * computed: vs + (-vs / h) h may round below 0) */
-                a = -vs / h;
+                a = -vs * sk.inv_h;
                 f_brake = f_av - x.m_v * a;
                 v1 = 0.0;
             }
@@ -503,8 +626,10 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             fuel = o->step_hook(o->step_ctx, t1, h, p_u, fuel, &extra);
             if (!(fuel >= 0.0))
                 fuel = 0.0;
-            if (extra != before)   /* untouched: keep x.p_el bit for bit (HHO off = plain) */
+            if (extra != before) { /* untouched: keep x.p_el bit for bit (HHO off = plain) */
                 x.p_el = v->electrical_load_w + (extra > 0.0 ? extra : 0.0);
+                x.p_alt = x.p_el / v->alternator_eff;
+            }
         }
 
         /* energy ledger */
@@ -515,20 +640,19 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         s.driveline_loss_j += (loss_p + slip_p) * h;
 
         /* 5. gas path */
-        gas_step(&x, &g, h, w1, t_e, t_fl, fuel, &mdot_air);
-        (void)mdot_air;
+        gas_step(&x, &sk, &g, &z, w1, t_e, inv_t_fl, fuel);
 
         /* advance */
         vs = v1;
         w = w1;
         t = t1;
         if (mode == CL_SLIP && kr * vs >= w) {
-            double j_v = x.m_v / (kr * kr), w_c1 = kr * vs;
+            double j_v = x.m_v * inv_kr * inv_kr, w_c1 = kr * vs;
             double ws = (x.j_e * w + j_v * w_c1) / (x.j_e + j_v);
             s.driveline_loss_j += 0.5 * x.j_e * w * w + 0.5 * j_v * w_c1 * w_c1 -
                                   0.5 * (x.j_e + j_v) * ws * ws;
             w = ws;
-            vs = ws / kr;
+            vs = ws * inv_kr;
             mode = CL_LOCK;
         }
 
@@ -548,10 +672,13 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         sq_err += e1 * e1 * h;
         if (fabs(e1) > s.speed_max_error_ms)
             s.speed_max_error_ms = fabs(e1);
-        double lo, hi;
-        band_at(c, t, &bhint, &lo, &hi);
-        if (vs < lo - BAND_V_MS || vs > hi + BAND_V_MS)
-            out_time += h;
+        if (fabs(e1) > BAND_V_MS) {
+            /* only then can vs be outside the band: the band's [lo, hi] holds v_ref(t) */
+            double lo, hi;
+            band_at(c, t, &bd, &lo, &hi);
+            if (vs < lo - BAND_V_MS || vs > hi + BAND_V_MS)
+                out_time += h;
+        }
         s.steps++;
         hs_driver_update(&drv, v_ref1 - vs, h, sat);
 
