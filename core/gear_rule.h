@@ -68,6 +68,10 @@ static inline int hs_gear_rule_k_eval(const hs_gear_rule_k *k, int gear, double 
     int cur_ok = cur && hs_gear_rule_usable_(k, gear, v_ms * k->w_per_v[gear], f_req, w_fl, fl_w);
     if (cur_ok && held_s < k->min_time)
         return gear;
+    /* the usual cruise: no higher gear reaches shift_up (ratios fall with the gear, so the
+     * next one is the fastest of them), so the loop below would return the current gear */
+    if (cur_ok && (gear == n || v_ms * k->w_per_v[gear + 1] < k->w_up))
+        return gear;
     for (int g = n; g >= 1; g--) {
         double w = v_ms * k->w_per_v[g];
         if (gear >= 1 && g > gear && w < k->w_up)

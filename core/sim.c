@@ -221,8 +221,9 @@ typedef struct gas0 {
 
 static inline void gas_pre(const ctx *x, const gas *g, gas0 *z)
 {
-    z->inv_t_im = 1.0 / g->t_im;
-    z->inv_t_em = 1.0 / g->t_em;
+    double inv = 1.0 / (g->t_im * g->t_em); /* both reciprocals from one division */
+    z->inv_t_im = g->t_em * inv;
+    z->inv_t_em = g->t_im * inv;
     z->sqrt_rt_em = x->sqrt_r_em * sqrt(g->t_em);
     z->inv_sqrt_rt_em = z->sqrt_rt_em * z->inv_t_em * x->inv_r_em; /* sqrt(RT) / (RT) */
 }
