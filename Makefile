@@ -153,3 +153,94 @@ deploy-test: .deps-ok
 k8s-test:
 	sh tests/deploy/manifests.sh
 # --- end of the packaging block -------------------------------------------------------------
+
+# --- fuzzing, replay, valgrind (issue 7, docs/reliability.md) -------------------------------
+# make fuzz:   libFuzzer harnesses fuzz/fuzz_*.c (clang -fsanitize=fuzzer,address,undefined)
+#   against every object of core/ and server/ and a jansson built from Debian's source package
+#   under the same instrumentation (fuzz/jansson.sh; cached in build-fuzz/jansson), each run
+#   for FUZZ_SECONDS; new inputs go to build-fuzz/work/<harness>, crashes to
+#   build-fuzz/crash-<harness>-*. Fails on any crash, leak, timeout or sanitizer report.
+#   FUZZ_SYSJANSSON=1 links the system's uninstrumented jansson instead (the comparison).
+# test_fuzz_replay (in `make check`): the corpora fuzz/corpus/<h> and the crash inputs saved
+#   in fuzz/regress/<h>, fed to the same harness entry points built with $(CC).
+# make valgrind-check: the daemon under valgrind memcheck serving the bad-request corpus and
+#   the API suite; any error or definite leak fails it (tests/valgrind.sh).
+FUZZ_SECONDS  ?= 60
+FUZZ_HARNESS  := break_even simulate gearshift cycle http
+FUZZ_DIR      := build-fuzz
+FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_OBJ_DIR  := $(FUZZ_DIR)/obj$(if $(FUZZ_SYSJANSSON),-sys)
+FUZZ_LIB_OBJ  := $(SERVER_LIB_OBJ:$(BUILD)/%=$(FUZZ_OBJ_DIR)/%)
+FUZZ_JANSSON  := $(if $(FUZZ_SYSJANSSON),-ljansson,$(FUZZ_DIR)/jansson/lib/libjansson.a)
+FUZZ_JINC     := $(if $(FUZZ_SYSJANSSON),,-I$(FUZZ_DIR)/jansson/include)
+FUZZ_BIN      := $(FUZZ_HARNESS:%=$(FUZZ_OBJ_DIR)/fuzz_%)
+.PHONY: fuzz fuzz-build valgrind-check
+
+REPLAY_OBJ := $(FUZZ_HARNESS:%=$(BUILD)/fuzz/replay_%.o) $(BUILD)/fuzz/budget.o $(BUILD)/fuzz/replay.o
+$(BUILD)/fuzz/replay_%.o: fuzz/fuzz_%.c fuzz/fuzz.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -DFUZZ_ENTRY=fuzz_$* -Ifuzz -c $< -o $@
+$(BUILD)/fuzz/budget.o: fuzz/fuzz_budget.c fuzz/fuzz.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -Ifuzz -c $< -o $@
+$(BUILD)/fuzz/replay.o: fuzz/replay.c fuzz/fuzz.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -Ifuzz -c $< -o $@
+$(BUILD)/tests/test_fuzz_replay: $(REPLAY_OBJ) $(SERVER_LIB_OBJ) $(BUILD)/libhhosim.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SANFLAGS) -o $@ $(REPLAY_OBJ) $(SERVER_LIB_OBJ) $(BUILD)/libhhosim.a \
+	    $(PKG_LIBS) -lcmocka $(LDLIBS)
+tests: $(BUILD)/tests/test_fuzz_replay
+
+fuzz-build: .deps-ok
+	@sh tools/deps.sh ensure fuzz
+	$(if $(FUZZ_SYSJANSSON),,sh fuzz/jansson.sh $(FUZZ_DIR))
+	$(MAKE) -s BUILD=$(FUZZ_OBJ_DIR) CC=clang OPT=-O1 \
+	    SANFLAGS="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" \
+	    CPPFLAGS="-D_POSIX_C_SOURCE=200809L $(FUZZ_JINC) -Icore -Iserver -I$(FUZZ_OBJ_DIR)/gen" \
+	    $(FUZZ_OBJ_DIR)/libhhosim.a $(FUZZ_LIB_OBJ)
+	for h in $(FUZZ_HARNESS); do \
+	    clang $(WARN) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L \
+	        $(FUZZ_JINC) -Icore -Iserver -Ifuzz -o $(FUZZ_OBJ_DIR)/fuzz_$$h fuzz/fuzz_$$h.c \
+	        fuzz/fuzz_budget.c $(FUZZ_LIB_OBJ) $(FUZZ_OBJ_DIR)/libhhosim.a $(FUZZ_JANSSON) \
+	        -lmicrohttpd $(LDLIBS) || exit 1; \
+	done
+
+# Each harness in turn; its last libFuzzer line (execs, cov, ft, exec/s) is printed.
+fuzz: fuzz-build
+	@fail=0; for h in $(FUZZ_HARNESS); do \
+	    mkdir -p $(FUZZ_DIR)/work/$$h; \
+	    $(FUZZ_OBJ_DIR)/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	        -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/crash-$$h- \
+	        $(FUZZ_DIR)/work/$$h fuzz/corpus/$$h fuzz/regress/$$h >$(FUZZ_DIR)/$$h.log 2>&1; \
+	    rc=$$?; \
+	    echo "fuzz $$h: $$(grep -E '^#[0-9]+' $(FUZZ_DIR)/$$h.log | tail -n 1)"; \
+	    grep -E 'stat::(number_of_executed_units|average_exec_per_sec)' $(FUZZ_DIR)/$$h.log; \
+	    if [ $$rc -ne 0 ]; then fail=1; echo "FAIL: fuzz $$h (exit $$rc)"; \
+	        grep -A30 -E '==ERROR|runtime error|SUMMARY' $(FUZZ_DIR)/$$h.log | head -60; \
+	    else echo "PASS: fuzz $$h ($(FUZZ_SECONDS) s)"; fi; \
+	done; n=$$(echo $(FUZZ_HARNESS) | wc -w); \
+	if [ $$fail -eq 0 ]; then echo "$$n passed, 0 failed"; else echo "0 passed, $$n failed"; fi; \
+	exit $$fail
+
+valgrind-check: .deps-ok
+	@sh tools/deps.sh ensure valgrind
+	$(MAKE) all
+	HHOSIM=$(BUILD)/hhosim sh tests/valgrind.sh
+# --- end of the fuzzing block ---------------------------------------------------------------
+
+# --- load, overload, slow clients (issue 7, docs/reliability-load.md) -----------------------
+# soak: about three minutes on loopback, called by .ci/run: wrk for 60 s at 256 connections
+#   over a mix of endpoints (no socket error, no 5xx), VmRSS after 10k and 200k requests
+#   (within 10 %), 500 trickling / idle / single-address slow connections beside a normal
+#   client (tests/soak/slowcli.c), SIGTERM during a wrk run. SOAK_SECONDS shortens the wrk run.
+.PHONY: soak
+$(BUILD)/soak/slowcli: tests/soak/slowcli.c
+	@mkdir -p $(@D)
+	$(CC) $(WARN) $(CFLAGS) $(SANFLAGS) -o $@ $< -lpthread
+
+soak: .deps-ok
+	@sh tools/deps.sh ensure bench
+	$(MAKE) all $(BUILD)/soak/slowcli
+	BUILD_DIR=$(BUILD) sh tests/soak/soak.sh
+# --- end of the load block ------------------------------------------------------------------

@@ -1,6 +1,6 @@
 #!/bin/sh
 # deps.sh - the Debian 12 packages hhosim needs, and their installation.
-# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench ci browser node;
+# Usage: tools/deps.sh install|ensure [GROUP...]   (groups: build test bench ci browser node fuzz valgrind;
 #        default build test)
 #   install: apt-get install them (as root).
 #   ensure:  do nothing if all are present; otherwise install as root, or print the one
@@ -26,6 +26,10 @@ for g in $groups; do
     # installed (a Node.js from elsewhere brings its own npm, which Debian's npm would fight)
     browser) pkgs="$pkgs chromium" ;;
     node) pkgs="$pkgs nodejs npm" ;;
+    # make fuzz (libFuzzer and the sanitizers' runtimes, apt-get source jansson, its CMake
+    # build) and make valgrind-check, issue 7, docs/reliability.md
+    fuzz) pkgs="$pkgs clang libclang-rt-14-dev dpkg-dev cmake" ;;
+    valgrind) pkgs="$pkgs valgrind" ;;
     *) echo "deps.sh: unknown group $g" >&2; exit 2 ;;
     esac
 done
