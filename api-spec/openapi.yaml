@@ -12,12 +12,18 @@ info:
   license:
     name: see the repository
     identifier: MIT
-# No authentication: the daemon listens on loopback by default; put it behind a proxy
-# that authenticates when it must be reachable from elsewhere.
-security: []
+# Authentication is optional: by default the daemon listens on loopback and asks for none
+# (the empty requirement {}); started with `--auth-token-file FILE` it requires
+# `Authorization: Bearer TOKEN` on every request except the probes (/healthz, /livez,
+# /readyz) and CORS preflights (OPTIONS), and answers 401 without it.
+security:
+  - {}
+  - bearerAuth: []
 servers:
   - url: http://127.0.0.1:8080
     description: the default listen address of `hhosim serve`
+  - url: https://127.0.0.1:8443
+    description: "`hhosim serve --listen 127.0.0.1:8443 --tls-cert FILE --tls-key FILE`"
 tags:
   - name: health
     description: probes for orchestrators and monitoring
@@ -32,6 +38,7 @@ paths:
     get:
       tags: [health]
       operationId: healthz
+      security: [{}]   # exempt from --auth-token-file: probes carry no token
       summary: Health and version
       responses:
         '200':
@@ -46,6 +53,7 @@ paths:
     get:
       tags: [health]
       operationId: livez
+      security: [{}]   # exempt from --auth-token-file: probes carry no token
       summary: Liveness probe
       responses:
         '200':
@@ -60,6 +68,7 @@ paths:
     get:
       tags: [health]
       operationId: readyz
+      security: [{}]   # exempt from --auth-token-file: probes carry no token
       summary: Readiness probe (503 while draining at shutdown)
       responses:
         '200':
@@ -97,6 +106,7 @@ paths:
                 # HELP hhosim_http_requests_in_flight Requests received and not yet answered.
                 # TYPE hhosim_http_requests_in_flight gauge
                 hhosim_http_requests_in_flight 1
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
 
   /openapi.yaml:
@@ -110,6 +120,7 @@ paths:
           content:
             application/yaml:
               schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
 
   /v1/cycles:
@@ -124,6 +135,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/CycleList'}
               example: {"cycles":[{"name":"nedc","description":"NEDC: 4 x ECE-15 + EUDC, UNECE R83/R101, prescribed 5-speed gears","duration_s":1180,"distance_km":11.01319444,"v_max_kmh":120,"v_mean_kmh":33.59957627,"idle_share":0.2489415749,"has_gears":true,"points":1181},{"name":"wltc-class1","description":"WLTC class 1 (Low1 + Medium1 + Low1), UN GTR 15 Annex 1","duration_s":1611,"distance_km":11.42766667,"v_max_kmh":64.4,"v_mean_kmh":25.53668529,"idle_share":0.2171215881,"has_gears":false,"points":1612},{"name":"wltc-class2","description":"WLTC class 2 (Low2 + Medium2 + High2 + Extra High2), UN GTR 15 Annex 1","duration_s":1800,"distance_km":22.64913889,"v_max_kmh":123.1,"v_mean_kmh":45.29827778,"idle_share":0.1332593004,"has_gears":false,"points":1801},{"name":"wltc-class3a","description":"WLTC class 3a (v_max < 120 km/h), UN GTR 15 Annex 1","duration_s":1800,"distance_km":23.19358333,"v_max_kmh":131.3,"v_mean_kmh":46.38716667,"idle_share":0.130483065,"has_gears":false,"points":1801},{"name":"wltc-class3b","description":"WLTC class 3b (Low3 + Medium3b + High3b + Extra High3), UN GTR 15 Annex 1","duration_s":1800,"distance_km":23.26627778,"v_max_kmh":131.3,"v_mean_kmh":46.53255556,"idle_share":0.130483065,"has_gears":false,"points":1801},{"name":"udds","description":"US EPA UDDS (FTP-72, LA-4)","duration_s":1369,"distance_km":11.99023866,"v_max_kmh":91.2498048,"v_mean_kmh":31.53021122,"idle_share":0.1890510949,"has_gears":false,"points":1370},{"name":"ftp75","description":"US EPA FTP-75 (UDDS + first 505 s, no soak)","duration_s":1874,"distance_km":17.76943766,"v_max_kmh":91.2498048,"v_mean_kmh":34.13552593,"idle_share":0.1909333333,"has_gears":false,"points":1875},{"name":"hwfet","description":"US EPA HWFET (highway fuel economy test)","duration_s":765,"distance_km":16.50654966,"v_max_kmh":96.3997056,"v_mean_kmh":77.67788077,"idle_share":0.007832898172,"has_gears":false,"points":766},{"name":"us06","description":"US EPA US06 (SFTP aggressive driving)","duration_s":600,"distance_km":12.88758205,"v_max_kmh":129.2303232,"v_mean_kmh":77.32549229,"idle_share":0.07487520799,"has_gears":false,"points":601}],"aliases":[{"name":"wltc","cycle":"wltc-class3b"}]}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
   /v1/cycles/{name}:
     get:
@@ -153,6 +165,7 @@ paths:
               example: "t_s,v_kmh\r\n0,0\r\n1,0\r\n"
         '400': {$ref: '#/components/responses/Invalid'}
         '404': {$ref: '#/components/responses/NotFound'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
   /v1/break-even:
     post:
@@ -190,6 +203,7 @@ paths:
                   summary: the answer to the request example "grid"
                   value: {"inputs":{"eta_ice0":0.32,"hho_flows_lpm":[1,5],"reference_gain_pct":6,"eta_aux":1,"hhv_mj_kg":142,"lhv_mj_kg":120,"gamma_kg_s_per_lpm":9.155785973e-07,"gas":{"pressure_pa":101325,"temperature_k":298.15,"molar_mass_g_mol":2.016},"power_kw":{"from":5,"to":20,"step":5}},"curves":[{"flow_lpm":1,"h2_kg_s":9.155785973e-07,"electrolyzer_power_kw":0.1300121608,"crossover_power_kw":1.545740827,"power_kw":[5,10,15,20],"breakeven_gain_pct":[1.883832415,0.9452162151,0.630880908,0.4734374526]},{"flow_lpm":5,"h2_kg_s":0.000004577892987,"electrolyzer_power_kw":0.6500608041,"crossover_power_kw":7.728704133,"power_kw":[5,10,15,20],"breakeven_gain_pct":[9.163231381,4.660765037,3.125172919,2.350687075]}]}
         '400': {$ref: '#/components/responses/Invalid'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
         '411': {$ref: '#/components/responses/LengthRequired'}
         '413': {$ref: '#/components/responses/TooLarge'}
@@ -214,6 +228,7 @@ paths:
                     type: array
                     items: {$ref: '#/components/schemas/Vehicle'}
               example: {"vehicles":[{"name":"segment-b-diesel","mass_kg":1250,"cd":0.32,"frontal_area_m2":2.11,"air_density_kg_m3":1.2,"rolling_coeff":0.0094,"rolling_coeff_s_per_m":0.000088,"wheel_radius_m":0.3,"wheel_inertia_kgm2":2.8,"gear_ratio":[3.909,2.238,1.444,1.029,0.767],"final_drive_ratio":3.563,"gearbox_eff":0.9895,"final_drive_eff":0.98,"gearbox_drag_nm":1.16,"gearbox_drag_nm_per_rpm":0.0005403539364,"gearbox_inertia_kgm2":0.02,"clutch_max_torque_nm":300,"clutch_launch_speed_rpm":1100,"shift_time_s":0.4,"shift_up_speed_rpm":1500,"shift_down_speed_rpm":1150,"shift_min_gear_time_s":2,"shift_max_load":0.9,"n_cyl":4,"displacement_cm3":1248,"bore_mm":69.6,"stroke_mm":82,"compression_ratio":17.6,"idle_speed_rpm":850,"rev_limit_rpm":5000,"engine_inertia_kgm2":0.35,"full_load_speed_rpm":[850,1165,1480,1795,2110,2425,2740,3055,3370,3685,4000,4315,4630,5000],"full_load_torque_nm":[74.1,150.4,181.8,200.8,204,200.9,194.6,187.1,177.7,168,157.6,137,115.7,94.2],"idle_gov_kp_nm_s_per_rad":2,"idle_gov_ki_nm_per_rad":4,"lambda_min":1.15,"afr_stoich":14.5,"willans_e00":0.391197,"willans_e01_s_per_m":0.028604,"willans_e02_s2_per_m2":-0.00196,"willans_e10_per_pa":1.2e-08,"willans_e11_s_per_m_pa":0,"p_loss0_pa":140000,"p_loss1_pa_s_per_m":0,"p_loss2_pa_s2_per_m2":760,"fuel_lhv_mj_kg":43.1,"fuel_density_kg_l":0.832,"fuel_co2_kg_per_kg":3.16,"alternator_eff":0.67,"electrical_load_w":350,"alternator_max_w":1800,"p_amb_pa":101325,"t_amb_k":296.15,"r_air_j_kgk":287,"kappa_air":1.4,"r_exh_j_kgk":288,"kappa_exh":1.3,"cp_exh_j_kgk":1250,"v_im_l":2.5,"v_em_l":0.6,"eta_vol":0.89,"exh_heat_share":0.33,"boost_dp_max_pa":120000,"boost_speed_full_rpm":1750,"boost_tau_s":1,"compressor_eff":0.7,"intercooler_eff":0.8,"intake_conductance_kg_s_pa":0.000009,"turbine_eff":0.65,"exh_orifice_area_m2":0.0003,"exh_orifice_area_min_m2":0.00005}]}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
   /v1/vehicles/{name}:
     get:
@@ -232,6 +247,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Vehicle'}
         '404': {$ref: '#/components/responses/NotFound'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
   /v1/simulate:
     post:
@@ -268,6 +284,7 @@ paths:
               example: "t_s,v_ref_kmh,v_kmh,gear,clutch,engine_speed_rpm,engine_torque_nm,engine_power_kw,fuel_g_s,bte,p_im_bar,p_em_bar,t_im_k,t_em_k,breakeven_gain_pct_1lpm,breakeven_gain_pct_5lpm,breakeven_gain_pct_30lpm\n0,0,0,0,0,850,5.868751194,0.5223880597,0.09438627863,0.1284124429,1.01325,1.01325,296.15,450,17.15927696,68.39592669,180.9759731\n"
         '400': {$ref: '#/components/responses/Invalid'}
         '404': {$ref: '#/components/responses/NotFound'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
         '411': {$ref: '#/components/responses/LengthRequired'}
         '413': {$ref: '#/components/responses/TooLarge'}
@@ -311,6 +328,18 @@ components:
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
+    Unauthorized:
+      description: >-
+        The daemon runs with `--auth-token-file` and the request has no bearer token, or not
+        the right one.
+      headers:
+        WWW-Authenticate:
+          description: '`Bearer realm="hhosim"`, with `error="invalid_token"` for a wrong token (RFC 6750).'
+          schema: {type: string}
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+          example: {"type":"https://hhosim.dev/problems/unauthorized","title":"Authentication required","status":401,"detail":"send Authorization: Bearer TOKEN (--auth-token-file)"}
     Overloaded:
       description: Every computation slot is busy and the queue is full (or the wait exceeded 10 s).
       headers:
@@ -320,6 +349,13 @@ components:
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: >-
+        The token of `hhosim serve --auth-token-file FILE` (one line of 16 to 4096 RFC 6750
+        token characters), compared in constant time.
   schemas:
     Health:
       type: object

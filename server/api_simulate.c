@@ -129,7 +129,7 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
         r->scratch = r->block + NCOLS * np;
     }
     hs_sim_opts o = q->opts;
-    hs_status st = sim_hho_attach(c, &q->cycle.cycle, &o, &r->hho);
+    hs_status st = sim_hho_attach(c, &q->cycle.cycle, &o, &q->hho, &q->hq, &r->hho);
     if (st != HS_OK)
         return st;
     hs_diag d = {0};

@@ -32,6 +32,8 @@
 #define HTTP_THREAD_STACK ((size_t)1024 * 1024)
 /* Longest wait for requests in flight at shutdown, seconds. */
 #define HTTP_DRAIN_S 30
+/* Largest PEM file accepted for --tls-cert / --tls-key (a chain of a few certificates). */
+#define HTTP_PEM_MAX ((size_t)1 << 20)
 
 static void mhd_log(void *cls, const char *fmt, va_list ap)
 {
@@ -48,7 +50,7 @@ static struct MHD_Daemon *start(http_server *s)
 {
     const http_opts *o = &s->opts;
     unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ITC | MHD_USE_ERROR_LOG;
-    struct MHD_OptionItem ops[16];
+    struct MHD_OptionItem ops[24];
     size_t n = 0;
 #define OPT(opt, val, ptr) (ops[n++] = (struct MHD_OptionItem){(opt), (intptr_t)(val), (ptr)})
     OPT(MHD_OPTION_EXTERNAL_LOGGER, mhd_log, NULL);   /* first, or early messages escape it */
@@ -63,6 +65,13 @@ static struct MHD_Daemon *start(http_server *s)
         flags |= MHD_USE_IPv6;
     OPT(MHD_OPTION_SOCK_ADDR, 0, (void *)&o->addr);
     OPT(MHD_OPTION_CONNECTION_LIMIT, o->max_connections, NULL);
+    if (o->max_per_ip)
+        OPT(MHD_OPTION_PER_IP_CONNECTION_LIMIT, o->max_per_ip, NULL);
+    if (s->tls_cert_pem) {   /* GnuTLS inside libmicrohttpd (checked by load_secrets) */
+        flags |= MHD_USE_TLS;
+        OPT(MHD_OPTION_HTTPS_MEM_CERT, 0, s->tls_cert_pem);
+        OPT(MHD_OPTION_HTTPS_MEM_KEY, 0, s->tls_key_pem);
+    }
     OPT(MHD_OPTION_CONNECTION_TIMEOUT, o->timeout_s, NULL);
     OPT(MHD_OPTION_CONNECTION_MEMORY_LIMIT, HTTP_CONN_MEMORY, NULL);
     OPT(MHD_OPTION_LISTEN_BACKLOG_SIZE, 511, NULL);
@@ -73,9 +82,52 @@ static struct MHD_Daemon *start(http_server *s)
                             MHD_OPTION_END);
 }
 
-/* Print the address actually bound (port 0 picks a free one), for people and for CI. */
-static int print_address(struct MHD_Daemon *d)
+/* Read the token and TLS files once, before any thread exists. Returns 0 or -1 (said why). */
+static int load_secrets(http_server *s)
 {
+    const http_opts *o = &s->opts;
+    char err[256];
+    if (o->auth_token_file && http_auth_load(&s->auth, o->auth_token_file, err, sizeof err)) {
+        fprintf(stderr, "hhosim: --auth-token-file %s\n", err);
+        return -1;
+    }
+    if (!o->tls_cert)
+        return 0;
+    if (MHD_is_feature_supported(MHD_FEATURE_TLS) != MHD_YES) {
+        fprintf(stderr, "hhosim: this libmicrohttpd was built without TLS support\n");
+        return -1;
+    }
+    size_t n;
+    s->tls_cert_pem = http_read_file(o->tls_cert, HTTP_PEM_MAX, &n, err, sizeof err);
+    if (!s->tls_cert_pem) {
+        fprintf(stderr, "hhosim: --tls-cert %s\n", err);
+        return -1;
+    }
+    s->tls_key_pem = http_read_file(o->tls_key, HTTP_PEM_MAX, &n, err, sizeof err);
+    if (!s->tls_key_pem) {
+        fprintf(stderr, "hhosim: --tls-key %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+static void free_secrets(http_server *s)
+{
+    http_auth_free(&s->auth);
+    free(s->tls_cert_pem);
+    if (s->tls_key_pem) {
+        volatile char *p = s->tls_key_pem;
+        for (size_t i = 0; p[i]; i++)
+            p[i] = 0;
+        free(s->tls_key_pem);
+    }
+    s->tls_cert_pem = s->tls_key_pem = NULL;
+}
+
+/* Print the address actually bound (port 0 picks a free one), for people and for CI. */
+static int print_address(struct MHD_Daemon *d, bool tls)
+{
+    const char *scheme = tls ? "https" : "http";
     const union MHD_DaemonInfo *info = MHD_get_daemon_info(d, MHD_DAEMON_INFO_LISTEN_FD);
     struct sockaddr_storage ss;
     socklen_t len = sizeof ss;
@@ -87,12 +139,12 @@ static int print_address(struct MHD_Daemon *d)
         struct sockaddr_in6 *a = (struct sockaddr_in6 *)&ss;
         inet_ntop(AF_INET6, &a->sin6_addr, host, sizeof host);
         port = ntohs(a->sin6_port);
-        printf("listening on http://[%s]:%u\n", host, port);
+        printf("listening on %s://[%s]:%u\n", scheme, host, port);
     } else {
         struct sockaddr_in *a = (struct sockaddr_in *)&ss;
         inet_ntop(AF_INET, &a->sin_addr, host, sizeof host);
         port = ntohs(a->sin_port);
-        printf("listening on http://%s:%u\n", host, port);
+        printf("listening on %s://%s:%u\n", scheme, host, port);
     }
     return fflush(stdout) == 0 ? 0 : -1;
 }
@@ -106,9 +158,17 @@ static int drain(http_server *s, struct MHD_Daemon *d, const sigset_t *set)
     if (fd != MHD_INVALID_SOCKET)
         close(fd);
     struct timespec tick = {0, 5 * 1000 * 1000};
+    int quiet = 0;
     for (int i = 0; i < HTTP_DRAIN_S * 200; i++) {
         long long left = http_metrics_in_flight(&s->metrics);
-        if (left <= 0)
+        /* No request in flight is not enough: a keep-alive connection may send one more
+         * (answered with Connection: close) right after the count was read, and stopping
+         * then would cut that answer off. So wait for the connections to close too, or for
+         * 200 ms without any request when idle keep-alive clients stay connected. */
+        const union MHD_DaemonInfo *ci =
+            MHD_get_daemon_info(d, MHD_DAEMON_INFO_CURRENT_CONNECTIONS);
+        quiet = left <= 0 ? quiet + 1 : 0;
+        if (left <= 0 && ((ci && ci->num_connections == 0) || quiet >= 40))
             return 0;
         if (sigtimedwait(set, NULL, &tick) > 0) {
             fprintf(stderr, "hhosim: second signal: stopping with %lld requests in flight\n",
@@ -139,19 +199,27 @@ int http_serve_main(int argc, char **argv)
 
     http_metrics_init(&s->metrics);
     atomic_init(&s->draining, false);
+    if (load_secrets(s) != 0) {
+        free_secrets(s);
+        return 1;
+    }
     if (http_gate_init(&s->gate, s->opts.threads, s->opts.queue, HTTP_GATE_WAIT_MS) != 0) {
         fprintf(stderr, "hhosim: cannot create the simulation gate\n");
+        free_secrets(s);
         return 1;
     }
     struct MHD_Daemon *d = start(s);
     if (!d) {
-        fprintf(stderr, "hhosim: cannot listen (address in use or not available?)\n");
+        fprintf(stderr, "hhosim: cannot listen (address in use or not available%s?)\n",
+                s->tls_cert_pem ? ", or a certificate and key that do not load" : "");
         http_gate_destroy(&s->gate);
+        free_secrets(s);
         return 1;
     }
-    if (print_address(d) != 0) {
+    if (print_address(d, s->tls_cert_pem != NULL) != 0) {
         MHD_stop_daemon(d);
         http_gate_destroy(&s->gate);
+        free_secrets(s);
         return 1;
     }
     int sig = 0;
@@ -162,6 +230,7 @@ int http_serve_main(int argc, char **argv)
     int rc = drain(s, d, &set);
     MHD_stop_daemon(d);
     http_gate_destroy(&s->gate);
+    free_secrets(s);
     fprintf(stderr, "hhosim: stopped\n");
     return rc;
 }

@@ -23,6 +23,7 @@ typedef struct http_req {
     bool options;              /* OPTIONS: Allow (+ CORS preflight) */
     bool keep_body;            /* a JSON body route: collect the upload */
     bool answered;             /* a response is queued */
+    const char *challenge;     /* WWW-Authenticate of a 401, static */
     buf body;                  /* the request body, owned */
     int status;                /* answered status, 0 until then */
     size_t bytes;              /* answered body length */
@@ -76,10 +77,42 @@ static bool check_body(http_server *s, struct MHD_Connection *conn, http_req *q)
     return false;
 }
 
+/* --auth-token-file: false when the request must be answered 401 (q->reject set); *now
+ * tells whether to answer at once: a body we will not read (chunked, or over --max-body)
+ * is not waited for from an unauthenticated client. */
+static bool authorized(http_server *s, struct MHD_Connection *conn, http_req *q,
+                       const char *url, const char *method, bool *now)
+{
+    *now = false;
+    if (!s->auth.token || http_auth_exempt(url, method))
+        return true;
+    const char *h = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                MHD_HTTP_HEADER_AUTHORIZATION);
+    http_auth_result r = http_auth_check(&s->auth, h);
+    if (r == HTTP_AUTH_OK)
+        return true;
+    if (r == HTTP_AUTH_MISSING) {
+        reject(q, API_UNAUTHORIZED, "send Authorization: Bearer TOKEN (--auth-token-file)%s", "");
+        q->challenge = "Bearer realm=\"hhosim\"";
+    } else {
+        reject(q, API_UNAUTHORIZED, "the bearer token is not valid%s", "");
+        q->challenge = "Bearer realm=\"hhosim\", error=\"invalid_token\"";
+    }
+    const char *te = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_TRANSFER_ENCODING);
+    const char *cl = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_CONTENT_LENGTH);
+    *now = te != NULL || (cl && strtoull(cl, NULL, 10) > s->opts.max_body);
+    return false;
+}
+
 /* Everything decided from the request line and headers. Returns true to answer now. */
 static bool classify(http_server *s, struct MHD_Connection *conn, http_req *q,
                      const char *url, const char *method)
 {
+    bool now;
+    if (!authorized(s, conn, q, url, method, &now))
+        return now;   /* before routing: an unauthenticated client learns no path */
     q->route = http_route_find(url, &q->param);
     const http_route *r = q->route;
     if (!r) {
@@ -136,7 +169,7 @@ static void run(http_server *s, struct MHD_Connection *conn, http_req *q, http_r
 static enum MHD_Result answer(http_server *s, struct MHD_Connection *conn, http_req *q)
 {
     http_reply rep = {0, BUF_INIT, NULL, 0, NULL, NULL};
-    http_extra extra = {NULL, false};
+    http_extra extra = {NULL, false, q->challenge};
     if (q->route)
         extra.allow = http_route_allow(q->route);
     if (q->keep_body && q->body.oom && !q->reject)
@@ -145,6 +178,8 @@ static enum MHD_Result answer(http_server *s, struct MHD_Connection *conn, http_
         http_reply_problem(&rep, q->reject, NULL, q->detail);
         if (q->reject != API_METHOD)
             extra.allow = NULL;
+        if (q->reject != API_UNAUTHORIZED)
+            extra.challenge = NULL;
     } else if (q->options) {
         rep.status = 204;
         extra.preflight = true;

@@ -11,7 +11,9 @@
 const char http_opts_usage[] =
     "usage: hhosim serve [--listen ADDR:PORT] [--threads N] [--max-body BYTES]\n"
     "                    [--cors-origin ORIGIN] [--queue N] [--max-connections N]\n"
-    "                    [--timeout SECONDS] [--mode per-connection|pool]\n";
+    "                    [--max-connections-per-ip N] [--timeout SECONDS]\n"
+    "                    [--mode per-connection|pool] [--auth-token-file FILE]\n"
+    "                    [--tls-cert FILE --tls-key FILE]\n";
 
 void http_opts_defaults(http_opts *o)
 {
@@ -22,6 +24,7 @@ void http_opts_defaults(http_opts *o)
     o->queue = 256;
     o->max_body = 1u << 20;
     o->max_connections = 512;
+    o->max_per_ip = 0;
     o->timeout_s = 15;
     o->cors_origin = NULL;
     o->mode = HTTP_MODE_PER_CONNECTION;
@@ -108,6 +111,14 @@ int http_opts_parse(http_opts *o, int argc, char **argv, int first)
             bad = parse_count(v, 1, 1ull << 30, &n), o->max_body = (size_t)n;
         else if (strcmp(f, "--max-connections") == 0)
             bad = parse_count(v, 1, 100000, &n), o->max_connections = (unsigned)n;
+        else if (strcmp(f, "--max-connections-per-ip") == 0)
+            bad = parse_count(v, 0, 100000, &n), o->max_per_ip = (unsigned)n;
+        else if (strcmp(f, "--auth-token-file") == 0)
+            bad = *v ? (o->auth_token_file = v, 0) : -1;
+        else if (strcmp(f, "--tls-cert") == 0)
+            bad = *v ? (o->tls_cert = v, 0) : -1;
+        else if (strcmp(f, "--tls-key") == 0)
+            bad = *v ? (o->tls_key = v, 0) : -1;
         else if (strcmp(f, "--timeout") == 0)
             bad = parse_count(v, 1, 3600, &n), o->timeout_s = (unsigned)n;
         else if (strcmp(f, "--cors-origin") == 0)
@@ -127,6 +138,10 @@ int http_opts_parse(http_opts *o, int argc, char **argv, int first)
             fprintf(stderr, "serve: %s: invalid value '%s'\n", f, v);
             return -1;
         }
+    }
+    if (!o->tls_cert != !o->tls_key) {
+        fprintf(stderr, "serve: --tls-cert and --tls-key go together\n%s", http_opts_usage);
+        return -1;
     }
     return 0;
 }

@@ -20,8 +20,12 @@ typedef struct http_opts {
     unsigned queue;                 /* --queue: simulations waiting for a slot, then 503 */
     size_t max_body;                /* --max-body, bytes */
     unsigned max_connections;       /* --max-connections */
+    unsigned max_per_ip;            /* --max-connections-per-ip, 0 = no per-address limit */
     unsigned timeout_s;             /* --timeout: idle connection timeout */
     const char *cors_origin;        /* --cors-origin, or NULL (borrowed from argv) */
+    const char *auth_token_file;    /* --auth-token-file, or NULL: no authentication */
+    const char *tls_cert;           /* --tls-cert PEM file, or NULL: plain HTTP */
+    const char *tls_key;            /* --tls-key PEM file (with --tls-cert) */
     http_mode mode;                 /* --mode per-connection|pool */
 } http_opts;
 

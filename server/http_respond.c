@@ -52,18 +52,21 @@ enum MHD_Result http_respond(struct MHD_Connection *conn, http_server *s, http_r
         MHD_add_response_header(res, MHD_HTTP_HEADER_CONTENT_TYPE, rep->content_type);
     if (extra && extra->allow)
         MHD_add_response_header(res, MHD_HTTP_HEADER_ALLOW, extra->allow);
+    if (extra && extra->challenge)
+        MHD_add_response_header(res, MHD_HTTP_HEADER_WWW_AUTHENTICATE, extra->challenge);
     if (rep->retry_after)
         MHD_add_response_header(res, MHD_HTTP_HEADER_RETRY_AFTER, rep->retry_after);
     const char *origin = s->opts.cors_origin;
     if (origin) {
         MHD_add_response_header(res, "Access-Control-Allow-Origin", origin);
         MHD_add_response_header(res, MHD_HTTP_HEADER_VARY, "Origin");
-        MHD_add_response_header(res, "Access-Control-Expose-Headers", "Retry-After");
+        MHD_add_response_header(res, "Access-Control-Expose-Headers",
+                                "Retry-After, WWW-Authenticate");
         if (extra && extra->preflight) {
             MHD_add_response_header(res, "Access-Control-Allow-Methods",
                                     extra->allow ? extra->allow : "GET, HEAD, POST, OPTIONS");
             MHD_add_response_header(res, "Access-Control-Allow-Headers",
-                                    "Content-Type, Accept");
+                                    "Content-Type, Accept, Authorization");
             MHD_add_response_header(res, "Access-Control-Max-Age", "600");
         }
     }

@@ -9,6 +9,7 @@
 #include <stdatomic.h>
 #include <stdbool.h>
 
+#include "http_auth.h"
 #include "http_gate.h"
 #include "http_metrics.h"
 #include "http_opts.h"
@@ -23,6 +24,9 @@ typedef struct http_server {
     http_metrics metrics;
     http_gate gate;
     atomic_bool draining;   /* set by the signal thread; /readyz answers 503 */
+    http_auth auth;         /* --auth-token-file; token NULL: no authentication */
+    char *tls_cert_pem;     /* --tls-cert, --tls-key contents (owned), or NULL: plain HTTP */
+    char *tls_key_pem;
 } http_server;
 
 #endif

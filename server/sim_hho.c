@@ -131,7 +131,8 @@ static double crossover_of(const hs_hho_params *p, const hs_gain_model *g, doubl
     return NAN;
 }
 
-hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho_result *r)
+hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, const req_hho *h,
+                         const sim_hho_req *q, sim_hho_result *r)
 {
     memset(r, 0, sizeof *r);
     hs_sim_opts per_step = *o;
@@ -140,6 +141,15 @@ hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho
     if (cap - 2 > SIM_HHO_MAX_STEPS) {
         jr_error_at(c, HS_E_LIMIT, "solver", "dt_s gives %zu steps over this cycle; at most %d",
                     cap - 2, SIM_HHO_MAX_STEPS);
+        return HS_E_LIMIT;
+    }
+    size_t runs = 1 + (q->coupled ? 1 + 2 * h->nflows : 0);
+    if (runs > 1 && (cap - 2) * runs > SIM_HHO_MAX_WORK) {
+        jr_error_at(c, HS_E_LIMIT, "coupled",
+                    "%zu steps x %zu runs (the plain run, HHO off, always and smart for each of "
+                    "%zu flows) exceed the budget of %d step-runs: fewer flows, a larger "
+                    "solver/dt_s or a shorter cycle", cap - 2, runs, h->nflows,
+                    SIM_HHO_MAX_WORK);
         return HS_E_LIMIT;
     }
     r->trace = malloc(3 * cap * sizeof(double));

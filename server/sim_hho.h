@@ -22,6 +22,12 @@
 /* Most integration steps a simulate request may take (compute and memory budget: the
  * per-step trace holds 3 doubles a step). 24 h of driving at 0.05 s. */
 #define SIM_HHO_MAX_STEPS 2000000
+/* Compute budget of one request, in step-runs: integration steps x forward-model runs (the
+ * plain run, plus with "coupled" the HHO-off run and two per flow). About 0.25 us a
+ * step-run on the 2-core CI machine, so no simulate request holds a computation slot for
+ * more than ~2.5 s; beyond it the answer is 400 limit-exceeded before anything runs
+ * (docs/reliability-load.md). The plain run alone stays under it (SIM_HHO_MAX_STEPS). */
+#define SIM_HHO_MAX_WORK 10000000
 
 typedef struct sim_hho_req {
     hs_gain_model gain;
@@ -54,9 +60,12 @@ typedef struct sim_hho_result {
 /* Decode SIM_HHO_KEYS of root; the gain defaults to a constant reference_gain_pct. */
 void sim_hho_decode(jr_ctx *c, json_t *root, const req_hho *h, sim_hho_req *q);
 
-/* Allocate the per-step trace of a run of cyc with options *o and hook its recorder into *o
- * (so the plain run records it: one run serves the answer and the strategies). */
-hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, sim_hho_result *r);
+/* Check the request's compute budget (SIM_HHO_MAX_STEPS, SIM_HHO_MAX_WORK for the runs h
+ * and q ask for), allocate the per-step trace of a run of cyc with options *o and hook its
+ * recorder into *o (so the plain run records it: one run serves the answer and the
+ * strategies). */
+hs_status sim_hho_attach(jr_ctx *c, const hs_cycle *cyc, hs_sim_opts *o, const req_hho *h,
+                         const sim_hho_req *q, sim_hho_result *r);
 
 /* After the plain run (summary plain): every flow and strategy on the recorded trace, the
  * best flow, and, when asked, the coupled runs (options o without the recorder).

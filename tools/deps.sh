@@ -15,7 +15,9 @@ for g in $groups; do
     build) pkgs="$pkgs gcc make pkg-config libjansson-dev libmicrohttpd-dev" ;;
     # nodejs (with npm): the API suite (tests/api, tests/suites/api.sh); Debian's own nodejs
     # needs its separate npm package too
-    test) pkgs="$pkgs libcmocka-dev curl nodejs jq" ;;
+    # openssl: the self-signed certificate of tests/suites/tls.sh
+    test) pkgs="$pkgs libcmocka-dev curl nodejs jq openssl" ;;
+    # wrk: make bench and make soak (tests/soak/soak.sh)
     bench) pkgs="$pkgs wrk" ;;
     ci) pkgs="$pkgs clang" ;;
     # make docker-test (buildah builds docker/Dockerfile without a Docker engine) and
