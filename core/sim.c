@@ -311,22 +311,29 @@ typedef struct sample {
     double t, v_ref, v, gear, clutch, w, te, p, fuel, bte;
 } sample;
 
-static void record(hs_sim_series *s, size_t k, const sample *m, const gas *g)
+/* State quantities at the sample time itself. */
+static void record_state(hs_sim_series *s, size_t k, const sample *m, const gas *g)
 {
     put(s, k, s->t_s, m->t);
     put(s, k, s->v_ref_ms, m->v_ref);
     put(s, k, s->v_ms, m->v);
-    put(s, k, s->gear, m->gear);
-    put(s, k, s->clutch, m->clutch);
     put(s, k, s->engine_speed_rads, m->w);
-    put(s, k, s->engine_torque_nm, m->te);
-    put(s, k, s->engine_power_w, m->p);
-    put(s, k, s->fuel_kg_s, m->fuel);
-    put(s, k, s->bte, m->bte);
     put(s, k, s->p_im_pa, g->p_im);
     put(s, k, s->p_em_pa, g->p_em);
     put(s, k, s->t_im_k, g->t_im);
     put(s, k, s->t_em_k, g->t_em);
+}
+
+/* Step quantities (constant over a step, discontinuous at the trace's breakpoints): those of
+ * the step at the middle of the interval that follows the sample, see hs_sim_series. */
+static void record_flow(hs_sim_series *s, size_t k, const sample *m)
+{
+    put(s, k, s->gear, m->gear);
+    put(s, k, s->clutch, m->clutch);
+    put(s, k, s->engine_torque_nm, m->te);
+    put(s, k, s->engine_power_w, m->p);
+    put(s, k, s->fuel_kg_s, m->fuel);
+    put(s, k, s->bte, m->bte);
 }
 
 hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
@@ -405,16 +412,17 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     double ke0 = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w;
     double sq_err = 0.0, out_time = 0.0, fuel_pos = 0.0;
     unsigned warn = 0;
-    size_t k_out = 0;
-    double next_out = t;
+    size_t k_out = 0, k_flow = 0;   /* next row for state / for step quantities */
+    double next_out = t, next_flow = t + 0.5 * o->interval_s;
     s.max_power_w = -INFINITY;
+    sample last;   /* the latest step's quantities, for rows whose interval ends the cycle */
 
     {
         double t_alt = x.p_alt / w;
         double f0 = hs_engine_fuel(&x.eng, w, t_alt, 0.0);
-        sample m = {t, vs, vs, 0, 0, w, t_alt, t_alt * w, f0, t_alt * w / (f0 * lhv)};
+        last = (sample){t, vs, vs, 0, 0, w, t_alt, t_alt * w, f0, t_alt * w / (f0 * lhv)};
         if (series)
-            record(series, k_out, &m, &g);
+            record_state(series, k_out, &last, &g);
         k_out++;
         next_out = c->t_s[0] + k_out * o->interval_s;
     }
@@ -683,19 +691,30 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
         s.steps++;
         hs_driver_update(&drv, v_ref1 - vs, h, sat);
 
-        while (k_out < n_out && t >= next_out - 0.5 * h) {
-            if (series) {
-                double bte = p_u > 0.0 && fuel > 0.0 ? p_u / (fuel * lhv) : 0.0;
-                double clutch = mode == CL_LOCK ? 1.0 : (mode == CL_SLIP ? 0.5 : 0.0);
-                sample m = {next_out, v_ref1, vs, gear, clutch, w, t_e, p_u, fuel, bte};
-                record(series, k_out, &m, &g);
+        if (series) {
+            double bte = p_u > 0.0 && fuel > 0.0 ? p_u / (fuel * lhv) : 0.0;
+            double clutch = mode == CL_LOCK ? 1.0 : (mode == CL_SLIP ? 0.5 : 0.0);
+            last = (sample){next_out, v_ref1, vs, gear, clutch, w, t_e, p_u, fuel, bte};
+            while (k_out < n_out && t >= next_out - 0.5 * h) {
+                last.t = next_out;
+                record_state(series, k_out, &last, &g);
+                k_out++;
+                next_out = c->t_s[0] + k_out * o->interval_s;
             }
-            k_out++;
-            next_out = c->t_s[0] + k_out * o->interval_s;
+            /* the step that contains the interval's middle (strictly: with interval = dt
+             * the middle falls inside the next step, not on this one's end) */
+            while (k_flow < k_out && t >= next_flow - 1e-6 * h) {
+                record_flow(series, k_flow, &last);
+                k_flow++;
+                next_flow = c->t_s[0] + (k_flow + 0.5) * o->interval_s;
+            }
         }
     }
-    if (series)
+    if (series) {
+        while (k_flow < k_out)   /* the last row: no interval follows it */
+            record_flow(series, k_flow++, &last);
         series->n = k_out;
+    }
 
     s.duration_s = t_end - c->t_s[0];
     s.kinetic_change_j = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w - ke0;

@@ -51,7 +51,13 @@ hs_sim_opts hs_sim_opts_default(void);
 size_t hs_sim_output_points(const hs_cycle *c, const hs_sim_opts *o);
 
 /* Caller-owned columns, each of `capacity` doubles (NULL = column not wanted); hs_sim_run
- * sets n. Sampled at the step nearest each output time. */
+ * sets n. Row k is at t_k = t0 + k interval. State quantities (speeds, manifold states) are
+ * those at t_k (the step ending nearest it). Step quantities (gear, clutch, torque, power,
+ * fuel, bte) are those of the step at the middle of the interval [t_k, t_k + interval) --
+ * the regulation's own convention for a 1 Hz gear column -- so a row stands for the interval
+ * it opens and the rectangle sum of a column over rows 0..n-2 is the midpoint rule of its
+ * integral (a point at t_k itself would sit on the trace's breakpoints, where power jumps;
+ * the last row, which opens no interval, takes the last step's). */
 typedef struct hs_sim_series {
     size_t capacity;
     size_t n;

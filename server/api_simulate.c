@@ -1,10 +1,12 @@
 /* api_simulate.c - the simulate request: decode vehicle, cycle and options, run the forward
  * model (core/sim.h), encode summary, time series and the cycle's break-even curves. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
+#include "gtr15_run.h"
 #include "req_cycle.h"
 #include "req_hho.h"
 #include "req_vehicle.h"
@@ -19,6 +21,7 @@ typedef struct sim_request {
     req_hho hho;
     hs_sim_opts opts;
     bool time_series;
+    bool speed_rule;          /* "gearshift": "speed-rule" instead of GTR 15 */
     sim_hho_req hq;
 } sim_request;
 
@@ -28,6 +31,9 @@ typedef struct sim_result {
     double *block;
     double *scratch;          /* one column of work space for per-flow arrays */
     sim_hho_result hho;
+    gtr15_run gears;          /* GTR 15 gears, when the cycle prescribes none */
+    const char *gear_source;  /* "cycle", "gtr15" or "speed-rule" */
+    char gear_note[200];      /* why GTR 15 could not be used, or "" */
 } sim_result;
 
 /* Columns of the series, in answer order: name, member, scale to API units. */
@@ -92,7 +98,7 @@ static void sim_decode_output(jr_ctx *c, json_t *root, sim_request *q)
 static void sim_decode(jr_ctx *c, json_t *root, sim_request *q)
 {
     static const char *const keys[] = {REQ_HHO_KEYS, SIM_HHO_KEYS, "vehicle", "cycle", "output",
-                                       "solver", NULL};
+                                       "solver", "gearshift", NULL};
     q->opts = hs_sim_opts_default();
     q->time_series = true;
     req_hho_defaults(&q->hho);
@@ -104,6 +110,47 @@ static void sim_decode(jr_ctx *c, json_t *root, sim_request *q)
     req_hho_decode(c, root, &q->hho, true);
     sim_hho_decode(c, root, &q->hho, &q->hq);
     sim_decode_output(c, root, q);
+    const char *gs = NULL;
+    if (jr_string(c, root, "gearshift", &gs, 16) && gs) {
+        if (strcmp(gs, "speed-rule") == 0)
+            q->speed_rule = true;
+        else if (strcmp(gs, "gtr15") != 0)
+            jr_error_at(c, HS_E_INVALID, "gearshift", "must be \"gtr15\" or \"speed-rule\"");
+    }
+}
+
+/* The gears to drive in: the cycle's own (NEDC, a custom gear array), else UN GTR 15 Annex 2
+ * for this vehicle (GTR 15 para 1: the WLTP procedure for manual gearboxes), else the
+ * engine-speed rule of core/gear_rule.h when asked or when Annex 2 cannot be applied. */
+static void sim_choose_gears(const sim_request *q, sim_result *r, hs_sim_opts *o)
+{
+    const hs_cycle *c = &q->cycle.cycle;
+    r->gear_note[0] = '\0';
+    if (c->gear) {
+        r->gear_source = "cycle";
+        return;
+    }
+    r->gear_source = "speed-rule";
+    if (q->speed_rule)
+        return;
+    hs_gtr15_input in = hs_gtr15_input_default();
+    hs_gtr15_from_vehicle(&q->vehicle, &in);
+    hs_diag d = {0};
+    hs_status st = gtr15_run_cycle(&in, c, &r->gears, &d);
+    if (st != HS_OK) {
+        snprintf(r->gear_note, sizeof r->gear_note,
+                 "gearshift: GTR 15 Annex 2 could not be applied (%s%s: %s); the engine-speed "
+                 "rule was used", d.field ? d.field : hs_status_name(st),
+                 d.index >= 0 ? " at a point" : "", d.rule ? d.rule : "no detail");
+        gtr15_run_free(&r->gears);
+        return;
+    }
+    /* a second with the clutch disengaged transmits nothing: gear 0 for the model */
+    for (size_t i = 0; i < c->n; i++)
+        if (r->gears.clutch[i] == HS_GTR15_CLUTCH_DISENGAGED)
+            r->gears.gear[i] = 0;
+    o->gear = r->gears.gear;
+    r->gear_source = "gtr15";
 }
 
 /* Allocate the series (when asked) and run; errors go to c. */
@@ -128,7 +175,9 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
             *col_ptr(&r->series, i) = r->block + i * np;
         r->scratch = r->block + NCOLS * np;
     }
-    hs_sim_opts o = q->opts;
+    hs_sim_opts plain = q->opts;
+    sim_choose_gears(q, r, &plain);
+    hs_sim_opts o = plain;
     hs_status st = sim_hho_attach(c, &q->cycle.cycle, &o, &q->hho, &q->hq, &r->hho);
     if (st != HS_OK)
         return st;
@@ -144,12 +193,12 @@ static hs_status sim_execute(jr_ctx *c, const sim_request *q, sim_result *r)
         jr_pop(c, mark);
         return st;
     }
-    return sim_hho_analyse(c, &q->vehicle, &q->cycle.cycle, &q->opts, &q->hho, &q->hq, &r->sum,
+    return sim_hho_analyse(c, &q->vehicle, &q->cycle.cycle, &plain, &q->hho, &q->hq, &r->sum,
                            q->time_series ? r->series.t_s : NULL,
                            q->time_series ? r->series.n : 0, &r->hho);
 }
 
-static void sim_write_warnings(jw *w, unsigned flags)
+static void sim_write_warnings(jw *w, unsigned flags, const char *note)
 {
     static const struct { unsigned flag; const char *text; } msgs[] = {
         {HS_SIM_WARN_TRACE, "trace: the speed left the GTR 15 band (+-2 km/h, +-1 s) for more "
@@ -162,11 +211,14 @@ static void sim_write_warnings(jw *w, unsigned flags)
     for (size_t i = 0; i < sizeof msgs / sizeof msgs[0]; i++)
         if (flags & msgs[i].flag)
             jw_string(w, NULL, msgs[i].text);
+    if (note && *note)
+        jw_string(w, NULL, note);
     jw_array_end(w);
 }
 
-static void sim_write_summary(jw *w, const sim_request *q, const hs_sim_summary *s)
+static void sim_write_summary(jw *w, const sim_request *q, const sim_result *r)
 {
+    const hs_sim_summary *s = &r->sum;
     const hs_vehicle *v = &q->vehicle;
     double km = s->distance_m * 1e-3;
     jw_object_begin(w, "summary");
@@ -194,7 +246,10 @@ static void sim_write_summary(jw *w, const sim_request *q, const hs_sim_summary 
     jw_number(w, "residual", s->closure_residual_j / 3.6e6);
     jw_object_end(w);
     jw_int(w, "steps", (long long)s->steps);
-    sim_write_warnings(w, s->warnings);
+    jw_string(w, "gear_source", r->gear_source);
+    if (r->gears.gear)
+        jw_number(w, "gtr15_average_gear", r->gears.s.average_gear);
+    sim_write_warnings(w, s->warnings, r->gear_note);
     jw_object_end(w);
 }
 
@@ -262,9 +317,10 @@ static hs_status sim_write_json(buf *out, const sim_request *q, sim_result *r)
     jw_object_begin(&w, "solver");
     jw_number(&w, "dt_s", q->opts.dt_s);
     jw_object_end(&w);
+    jw_string(&w, "gearshift", q->speed_rule ? "speed-rule" : "gtr15");
     sim_hho_write_inputs(&w, &q->hq);
     jw_object_end(&w);
-    sim_write_summary(&w, q, &r->sum);
+    sim_write_summary(&w, q, r);
     sim_hho_write(&w, &q->hho, &q->hq, &r->hho);
     if (q->time_series)
         sim_write_series(&w, q, r);
@@ -346,6 +402,7 @@ static hs_status sim_api(const char *body, size_t len, buf *out, jr_ctx *err, bo
     json_decref(root);
     req_cycle_free(&q.cycle);
     sim_hho_free(&r.hho);
+    gtr15_run_free(&r.gears);
     free(r.block);
     return st;
 }

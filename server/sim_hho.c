@@ -217,10 +217,13 @@ hs_status sim_hho_analyse(jr_ctx *c, const hs_vehicle *v, const hs_cycle *cyc,
         fl->crossover_w = crossover_of(&p, &q->gain, fl->flow_lpm);
         hs_hho_evaluate(&p, src, &q->gain, fl->flow_lpm, HS_STRAT_ALWAYS, &tr, &fl->always, NULL);
         hs_hho_evaluate(&p, src, &q->gain, fl->flow_lpm, HS_STRAT_SMART, &tr, &fl->smart, on);
-        /* the step nearest each output time, as the series itself is sampled */
+        /* as the series samples step quantities (sim.h): the step at the middle of the
+         * interval a row opens, the last step for the last row */
+        double half = npoints > 1 ? 0.5 * (out_t_s[1] - out_t_s[0]) : 0.0;
         for (size_t j = 0; j < npoints; j++) {
-            double kk = (out_t_s[j] - cyc->t_s[0]) / o->dt_s;
-            size_t k = kk <= 0.0 ? 0 : (size_t)llround(kk);
+            double tau = out_t_s[j] + (j + 1 < npoints ? half : 0.0);
+            double kk = ceil((tau - cyc->t_s[0]) / o->dt_s - 1e-6);
+            size_t k = kk <= 0.0 ? 0 : (size_t)kk;
             r->on_series[f * npoints + j] = on[k < n ? k : n - 1];
         }
     }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # hho_report.sh - the README's answer to the paper's question, for the reference car:
 # fuel saving by flow x strategy on NEDC and WLTC, for the paper's ideal auxiliary chain and
-# a realistic one, the best flow, and the best flow under a flow-dependent gain.
+# a realistic one, the best flow, the best flow under a flow-dependent gain, and the
+# coupled run beside the quasi-static figures.
 # Usage: tools/hho_report.sh [HHOSIM]   (prints Markdown; needs jq)
 set -eu
 H=${1:-build/hhosim}
@@ -44,5 +45,20 @@ for cyc in nedc wltc; do
         run "$cyc" "$aux" ", \"bte_gain\": $SAT" | jq -r --arg cyc "$cyc" --arg chain "$label" '
             "| \($cyc) | \($chain) | \(.hho.best_flow.flow_lpm*100|round/100) | " +
             "\(.hho.best_flow.fuel_saving_pct*100|round/100) | \(.hho.best_flow.fuel_saving_g*10|round/10) |"'
+    done
+done
+echo
+echo "Coupled run (HHO inside the forward model), gain 6 %, against the plain run's fuel:"
+echo
+echo "| cycle | auxiliary chain | flow l/min | supply share | quasi-static always / smart, % | coupled always / smart, % |"
+echo "|---|---|---|---|---|---|"
+for cyc in nedc wltc; do
+    for chain in ideal real; do
+        if [ $chain = ideal ]; then aux=1; label="ideal"; else aux=$REAL; label="realistic"; fi
+        run "$cyc" "$aux" ', "coupled": true' | jq -r --arg cyc "$cyc" --arg chain "$label" '
+            .hho as $h | $h.flows[] as $f | ($h.coupled.flows[] | select(.flow_lpm == $f.flow_lpm)) as $k |
+            "| \($cyc) | \($chain) | \($f.flow_lpm) | \($k.electrolyzer_supply_share*100|round/100) | " +
+            "\($f.always.fuel_saving_pct*100|round/100) / \($f.smart.fuel_saving_pct*100|round/100) | " +
+            "\($k.always.fuel_saving_pct*100|round/100) / \($k.smart.fuel_saving_pct*100|round/100) |"'
     done
 done

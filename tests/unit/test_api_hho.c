@@ -69,12 +69,13 @@ static void paper_conclusion_on_both_cycles(void **state)
 }
 
 /* Eq 9 and eq 10 integrated here, always-on, eta0 = 0.32, gain 6 %: per second at P > 0,
- * saving = P/(LHVf 0.32) - [P + m (HHV - LHV 0.32 x 1.06)]/(LHVf 0.32 x 1.06). */
+ * saving = P/(LHVf 0.32) - [P + m (HHV - LHV 0.32 x 1.06)]/(LHVf 0.32 x 1.06). A row of the
+ * series stands for the interval it opens (core/sim.h), so rows 0 .. n-2 each weigh dt. */
 static double independent_saving_g(json_t *pw, double dt, double flow)
 {
     const double lhv_f = 43.1e6, hhv = 142e6, lhv = 120e6, e0 = 0.32, e = 0.32 * 1.06;
     double m = 9.24e-7 * flow, saving = 0.0;
-    for (size_t k = 1; k < json_array_size(pw); k++) {
+    for (size_t k = 0; k + 1 < json_array_size(pw); k++) {
         double p = json_number_value(json_array_get(pw, k)) * 1e3;
         if (p > 0.0)
             saving += (p / (lhv_f * e0) - (p + m * (hhv - lhv * e)) / (lhv_f * e)) * dt;
@@ -83,10 +84,11 @@ static double independent_saving_g(json_t *pw, double dt, double flow)
 }
 
 /* The service integrates eqs 9-10 at every step (dt 0.2 s); integrating them here over its
- * own 1 Hz engine_power_kw series agrees to 1 % (measured: 0.5 % at 1 l/min). At 5 l/min on
- * WLTC the saving is a small difference of two large terms (benefit ~52 g, cost ~46 g), so
- * the 0.4 % that 1 Hz point samples miss of the positive work becomes 3 % of the difference;
- * over the per-step series (interval_s = dt_s) both flows agree to 1e-6. */
+ * own 1 Hz engine_power_kw series agrees to 1 % at the flows the paper favours. At 5 l/min
+ * on WLTC the saving is a small difference of two large terms (benefit ~52 g, cost ~46 g),
+ * so the sampling error of 1 Hz points on the positive work is multiplied about tenfold in
+ * the difference: that flow is checked over the per-step series (interval_s = dt_s), where
+ * both agree to 1e-6. */
 static void saving_matches_independent_integration(void **state)
 {
     (void)state;

@@ -196,6 +196,40 @@ static void custom_cycle(void **state)
     json_decref(a);
 }
 
+/* Issue 6: WLTC is driven in the gears of UN GTR 15 Annex 2 for this car, and the run
+ * still meets issue 3's figures: 4.0-5.4 l/100 km, peak 36-46 kW in the extra-high phase
+ * (t >= 1478 s, GTR 15 Table A1/12), above NEDC's peak and below the 46.8 kW where a 6 %
+ * gain beats 30 l/min; tracking RMS < 0.5 km/h, >= 99 % in the band. */
+static void wltc_in_gtr15_gears(void **state)
+{
+    (void)state;
+    json_t *a = run_ok("{\"cycle\": \"wltc\", \"output\": {\"time_series\": false}}");
+    json_t *s = at(a, "summary");
+    assert_string_equal(json_string_value(at(s, "gear_source")), "gtr15");
+    assert_between(num(s, "fuel_l_100km"), 4.0, 5.4);
+    assert_between(num(s, "max_power_kw"), 36.0, 46.0);
+    assert_true(num(s, "max_power_t_s") >= 1478.0);
+    assert_true(num(s, "max_power_kw") < 46.8);
+    assert_true(num(s, "speed_rms_error_kmh") < 0.5);
+    assert_true(num(s, "within_tolerance_share") >= 0.99);
+    assert_between(num(s, "gtr15_average_gear"), 1.0, 5.0);
+    double wltc_peak = num(s, "max_power_kw");
+    json_decref(a);
+    a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "cycle");
+    assert_true(num(a, "summary/max_power_kw") < wltc_peak);
+    json_decref(a);
+    a = run_ok("{\"cycle\": \"wltc\", \"gearshift\": \"speed-rule\", \"output\": {\"time_series\": false}}");
+    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "speed-rule");
+    json_decref(a);
+    /* a trace that is not 1 Hz cannot use Annex 2: the rule drives it and a warning says so */
+    a = run_ok("{\"cycle\": {\"t_s\": [0, 10, 30, 40], \"v_kmh\": [0, 36, 36, 0]},"
+               " \"output\": {\"time_series\": false}}");
+    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "speed-rule");
+    assert_non_null(strstr(json_string_value(at(a, "summary/warnings/0")), "GTR 15 Annex 2 could not"));
+    json_decref(a);
+}
+
 typedef struct bad_case {
     const char *req;
     int code;
@@ -260,6 +294,8 @@ static const bad_case bad[] = {
     {"{\"hho_flows_lpm\": [-1]}", HS_E_INVALID, "/hho_flows_lpm/0", "must be in (0, 1000]"},
     {"{\"eta_ice0\": 0}", HS_E_INVALID, "/eta_ice0", "must be in (0, 1]"},
     {"{\"cycles\": \"nedc\"}", HS_E_INVALID, "/cycles", "unknown field"},
+    {"{\"gearshift\": \"auto\"}", HS_E_INVALID, "/gearshift", "must be \"gtr15\" or \"speed-rule\""},
+    {"{\"gearshift\": 1}", HS_E_INVALID, "/gearshift", "must be a string"},
     {"{\"cycle\": ", API_MALFORMED, "", "invalid JSON"},
 };
 
@@ -312,6 +348,7 @@ int main(void)
         cmocka_unit_test(vehicle_units_round_trip),
         cmocka_unit_test(vehicle_override),
         cmocka_unit_test(custom_cycle),
+        cmocka_unit_test(wltc_in_gtr15_gears),
         cmocka_unit_test(every_bad_input_rule),
         cmocka_unit_test(csv_answer),
     };
