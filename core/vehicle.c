@@ -197,7 +197,7 @@ hs_status hs_vehicle_check(const hs_vehicle *v, hs_diag *d)
     POS(shift_down_speed_rads);
     if (!(v->shift_down_speed_rads < v->shift_up_speed_rads))
         return hs_fail(d, HS_E_INVALID, "shift_down_speed_rads", -1,
-                       "must be < shift_up_speed_rads");
+                       "must be < the shift-up speed");
     NONNEG(shift_min_gear_time_s);
     if (not_in(v->shift_max_load, 0.05, 1.0))
         return hs_fail(d, HS_E_INVALID, "shift_max_load", -1, "must be in [0.05, 1]");
@@ -217,13 +217,13 @@ hs_status hs_vehicle_check(const hs_vehicle *v, hs_diag *d)
         return hs_fail(d, HS_E_INVALID, "compression_ratio", -1, "must be > 1");
     POS(idle_speed_rads);
     if (!(v->rev_limit_rads > v->idle_speed_rads) || !isfinite(v->rev_limit_rads))
-        return hs_fail(d, HS_E_INVALID, "rev_limit_rads", -1, "must be > idle_speed_rads");
+        return hs_fail(d, HS_E_INVALID, "rev_limit_rads", -1, "must be > the idle speed");
     if (!(v->clutch_launch_speed_rads >= v->idle_speed_rads &&
           v->clutch_launch_speed_rads < v->rev_limit_rads))
         return hs_fail(d, HS_E_INVALID, "clutch_launch_speed_rads", -1,
-                       "must be in [idle_speed_rads, rev_limit_rads)");
+                       "must be in [idle speed, rev limit)");
     if (!(v->shift_up_speed_rads < v->rev_limit_rads))
-        return hs_fail(d, HS_E_INVALID, "shift_up_speed_rads", -1, "must be < rev_limit_rads");
+        return hs_fail(d, HS_E_INVALID, "shift_up_speed_rads", -1, "must be < the rev limit");
     POS(engine_inertia_kgm2);
     if (v->n_fl < 2 || v->n_fl > HS_VEHICLE_MAX_FL)
         return hs_fail(d, HS_E_INVALID, "n_fl", -1, "must be in [2, 32]");
@@ -305,7 +305,7 @@ hs_status hs_vehicle_check(const hs_vehicle *v, hs_diag *d)
         return hs_fail(d, HS_E_INVALID, "boost_dp_max_pa", -1, "must be <= 5 bar");
     if (!(v->boost_speed_full_rads > v->idle_speed_rads) || !isfinite(v->boost_speed_full_rads))
         return hs_fail(d, HS_E_INVALID, "boost_speed_full_rads", -1,
-                       "must be > idle_speed_rads");
+                       "must be > the idle speed");
     POS(boost_tau_s);
     EFF(compressor_eff);
     if (not_in(v->intercooler_eff, 0.0, 1.0))
