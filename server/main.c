@@ -3,6 +3,7 @@
  * is an api_* function, so the command line prints exactly what the daemon answers.
  * Exit status: 0 success, 2 bad input (message on stderr, nothing on stdout), 1 other.
  */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -60,7 +61,9 @@ static int finish(hs_status st, buf *out, const jr_ctx *err)
 
 typedef hs_status (*body_op)(const char *, size_t, buf *, jr_ctx *);
 
-static int run_body_op(body_op op, int argc, char **argv)
+/* Read the request (argv[2], or stdin) and run op on it; table: render a break-even answer
+ * as text instead of printing its JSON. */
+static int run_body(body_op op, bool table, int argc, char **argv)
 {
     if (argc > 3) {
         usage(stderr);
@@ -75,31 +78,12 @@ static int run_body_op(body_op op, int argc, char **argv)
     jr_init(&err);
     hs_status st = op(in.data ? in.data : "", in.len, &out, &err);
     buf_free(&in);
-    return finish(st, &out, &err);
-}
-
-/* break-even --table: the same answer, rendered as text. */
-static int run_table(int argc, char **argv)
-{
-    if (argc > 3) {
-        usage(stderr);
-        return 2;
-    }
-    buf in = BUF_INIT, out = BUF_INIT;
-    if (cli_read_input(argc == 3 ? argv[2] : NULL, &in) != 0) {
-        buf_free(&in);
-        return 2;
-    }
-    jr_ctx err;
-    jr_init(&err);
-    hs_status st = api_break_even(in.data ? in.data : "", in.len, &out, &err);
-    buf_free(&in);
-    if (st == HS_OK) {
-        buf table = BUF_INIT;
-        if (cli_table_break_even(out.data, out.len, &table) != 0)
+    if (st == HS_OK && table) {
+        buf text = BUF_INIT;
+        if (cli_table_break_even(out.data, out.len, &text) != 0)
             st = HS_E_INTERNAL;
         buf_free(&out);
-        out = table;
+        out = text;
     }
     return finish(st, &out, &err);
 }
@@ -112,15 +96,15 @@ int main(int argc, char **argv)
     }
     const char *cmd = argv[1];
     if (strcmp(cmd, "break-even") == 0 && argc >= 3 && strcmp(argv[2], "--table") == 0)
-        return run_table(argc - 1, argv + 1);
+        return run_body(api_break_even, true, argc - 1, argv + 1);
     if (strcmp(cmd, "break-even") == 0)
-        return run_body_op(api_break_even, argc, argv);
+        return run_body(api_break_even, false, argc, argv);
     if (strcmp(cmd, "simulate") == 0 && argc >= 3 && strcmp(argv[2], "--csv") == 0)
-        return run_body_op(api_simulate_csv, argc - 1, argv + 1);
+        return run_body(api_simulate_csv, false, argc - 1, argv + 1);
     if (strcmp(cmd, "simulate") == 0)
-        return run_body_op(api_simulate, argc, argv);
+        return run_body(api_simulate, false, argc, argv);
     if (strcmp(cmd, "gearshift") == 0)
-        return run_body_op(api_gearshift, argc, argv);
+        return run_body(api_gearshift, false, argc, argv);
     if (strcmp(cmd, "vehicles") == 0 && argc == 2) {
         buf out = BUF_INIT;
         return finish(api_vehicles(&out), &out, NULL);

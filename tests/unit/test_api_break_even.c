@@ -1,6 +1,8 @@
 /* test_api_break_even.c - the break-even request end to end: answer and every bad-input rule. */
 #include "hs_test.h"
 
+#include "hs_api_test.h"
+
 #include <jansson.h>
 #include <stdio.h>
 
@@ -8,55 +10,27 @@
 #include "problem.h"
 
 /* Run a request that must succeed; returns the parsed answer (caller decrefs). */
-static json_t *ok_answer(const char *req)
-{
-    buf out = BUF_INIT;
-    jr_ctx err;
-    jr_init(&err);
-    hs_status st = api_break_even(req, strlen(req), &out, &err);
-    if (st != HS_OK)
-        print_error("unexpected error %s: %s\n", err.errors[0].field, err.errors[0].message);
-    assert_int_equal(st, HS_OK);
-    json_error_t je;
-    json_t *root = json_loadb(out.data, out.len, 0, &je);
-    assert_non_null(root);
-    buf_free(&out);
-    return root;
-}
-
-static double num_at(json_t *root, const char *path)
-{
-    /* path: keys and indexes separated by '/' */
-    char tmp[256];
-    snprintf(tmp, sizeof tmp, "%s", path);
-    json_t *v = root;
-    for (char *tok = strtok(tmp, "/"); tok; tok = strtok(NULL, "/"))
-        v = json_is_array(v) ? json_array_get(v, (size_t)atoi(tok)) : json_object_get(v, tok);
-    assert_non_null(v);
-    return json_number_value(v);
-}
-
 /* Defaults are the paper's: three flows over 0.1..50 kW by 0.1 (500 points); the values at
  * the paper's points are the hand-worked ones of test_hho_balance.c. */
 static void defaults_give_paper_curves(void **state)
 {
     (void)state;
-    json_t *a = ok_answer("{}");
+    json_t *a = api_ok(api_break_even, "{}");
     json_t *curves = json_object_get(a, "curves");
     assert_int_equal(json_array_size(curves), 3);
     assert_int_equal(json_array_size(json_object_get(json_array_get(curves, 0), "power_kw")), 500);
-    assert_near(num_at(a, "curves/0/power_kw/19"), 2.0, 1e-12);
-    assert_near(num_at(a, "curves/0/breakeven_gain_pct/19"), 4.703, 5e-4);
-    assert_near(num_at(a, "curves/1/breakeven_gain_pct/89"), 5.215, 5e-4);
-    assert_near(num_at(a, "curves/2/breakeven_gain_pct/399"), 6.993, 5e-4);
-    assert_near(num_at(a, "curves/0/crossover_power_kw"), 1.560, 5e-4);
-    assert_near(num_at(a, "curves/1/crossover_power_kw"), 7.800, 5e-4);
-    assert_near(num_at(a, "curves/2/crossover_power_kw"), 46.80, 5e-3);
+    assert_near(json_num(a, "curves/0/power_kw/19"), 2.0, 1e-12);
+    assert_near(json_num(a, "curves/0/breakeven_gain_pct/19"), 4.703, 5e-4);
+    assert_near(json_num(a, "curves/1/breakeven_gain_pct/89"), 5.215, 5e-4);
+    assert_near(json_num(a, "curves/2/breakeven_gain_pct/399"), 6.993, 5e-4);
+    assert_near(json_num(a, "curves/0/crossover_power_kw"), 1.560, 5e-4);
+    assert_near(json_num(a, "curves/1/crossover_power_kw"), 7.800, 5e-4);
+    assert_near(json_num(a, "curves/2/crossover_power_kw"), 46.80, 5e-3);
     /* P_AUX = m HHV: 30 l/min x 9.24e-7 x 142e6 = 3936.24 W */
-    assert_near(num_at(a, "curves/2/electrolyzer_power_kw"), 3.93624, 1e-9);
-    assert_near(num_at(a, "inputs/eta_ice0"), 0.32, 0.0);
-    assert_near(num_at(a, "inputs/gamma_kg_s_per_lpm"), 9.24e-7, 0.0);
-    assert_near(num_at(a, "inputs/power_kw/to"), 50.0, 0.0);
+    assert_near(json_num(a, "curves/2/electrolyzer_power_kw"), 3.93624, 1e-9);
+    assert_near(json_num(a, "inputs/eta_ice0"), 0.32, 0.0);
+    assert_near(json_num(a, "inputs/gamma_kg_s_per_lpm"), 9.24e-7, 0.0);
+    assert_near(json_num(a, "inputs/power_kw/to"), 50.0, 0.0);
     json_decref(a);
 }
 
@@ -65,29 +39,22 @@ static void defaults_give_paper_curves(void **state)
 static void gas_state_and_explicit_grid(void **state)
 {
     (void)state;
-    json_t *a = ok_answer("{\"gas\": {\"pressure_pa\": 101325, \"temperature_k\": 293.15},"
+    json_t *a = api_ok(api_break_even, "{\"gas\": {\"pressure_pa\": 101325, \"temperature_k\": 293.15},"
                           " \"power_kw\": [2, 4], \"hho_flows_lpm\": [1]}");
-    assert_rel(num_at(a, "inputs/gamma_kg_s_per_lpm"), 9.312e-7, 5e-4);
-    assert_near(num_at(a, "inputs/gas/molar_mass_g_mol"), 2.016, 1e-12);
+    assert_rel(json_num(a, "inputs/gamma_kg_s_per_lpm"), 9.312e-7, 5e-4);
+    assert_near(json_num(a, "inputs/gas/molar_mass_g_mol"), 2.016, 1e-12);
     assert_int_equal(json_array_size(json_object_get(json_object_get(a, "inputs"), "power_kw")), 2);
     json_decref(a);
-    a = ok_answer("{\"eta_aux\": 0.5, \"power_kw\": [2], \"hho_flows_lpm\": [1]}");
-    assert_near(num_at(a, "curves/0/breakeven_gain_pct/0"), 11.1489, 5e-4);
+    a = api_ok(api_break_even, "{\"eta_aux\": 0.5, \"power_kw\": [2], \"hho_flows_lpm\": [1]}");
+    assert_near(json_num(a, "curves/0/breakeven_gain_pct/0"), 11.1489, 5e-4);
     json_decref(a);
-    a = ok_answer("{\"power_kw\": {\"from\": 1, \"to\": 2, \"step\": 0.25}}");
+    a = api_ok(api_break_even, "{\"power_kw\": {\"from\": 1, \"to\": 2, \"step\": 0.25}}");
     assert_int_equal(json_array_size(json_object_get(json_array_get(json_object_get(a, "curves"), 0),
                                                      "power_kw")), 5);
     json_decref(a);
 }
 
-typedef struct bad_case {
-    const char *req;
-    int code;              /* problem_code_of(): hs_status or api_code */
-    const char *field;     /* JSON pointer of the first error */
-    const char *message;   /* substring of its message */
-} bad_case;
-
-static const bad_case bad[] = {
+static const api_bad_case bad[] = {
     {"{\"eta_ice0\": 1.5}", HS_E_INVALID, "/eta_ice0", "must be in (0, 1]"},
     {"{\"eta_ice0\": 0}", HS_E_INVALID, "/eta_ice0", "must be in (0, 1]"},
     {"{\"eta_ice0\": \"0.3\"}", HS_E_INVALID, "/eta_ice0", "must be a number, not a string"},
@@ -136,22 +103,7 @@ static const bad_case bad[] = {
 static void every_bad_input_rule(void **state)
 {
     (void)state;
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        buf out = BUF_INIT;
-        jr_ctx err;
-        jr_init(&err);
-        hs_status st = api_break_even(bad[i].req, strlen(bad[i].req), &out, &err);
-        if (st == HS_OK || err.nerrors == 0 || problem_code_of(&err) != bad[i].code ||
-            strcmp(err.errors[0].field, bad[i].field) != 0 ||
-            !strstr(err.errors[0].message, bad[i].message)) {
-            print_error("case %zu %s: got status %d code %d field '%s' message '%s'\n", i,
-                        bad[i].req, st, err.nerrors ? problem_code_of(&err) : -1,
-                        err.nerrors ? err.errors[0].field : "", err.nerrors ? err.errors[0].message : "");
-            fail();
-        }
-        assert_int_equal(out.len, 0);   /* nothing is written on failure */
-        buf_free(&out);
-    }
+    api_check_bad(api_break_even, bad, sizeof bad / sizeof bad[0]);
 }
 
 /* Several mistakes in one request are all reported, in the order met. */

@@ -2,43 +2,14 @@
  * against the paper's conclusions and an independent integration of eqs 9-10. */
 #include "hs_test.h"
 
+#include "hs_api_test.h"
+
 #include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "api.h"
 #include "problem.h"
-
-static json_t *run_ok(const char *req)
-{
-    buf out = BUF_INIT;
-    jr_ctx err;
-    jr_init(&err);
-    hs_status st = api_simulate(req, strlen(req), &out, &err);
-    if (st != HS_OK)
-        print_error("unexpected error %s: %s\n", err.nerrors ? err.errors[0].field : "?",
-                    err.nerrors ? err.errors[0].message : "?");
-    assert_int_equal(st, HS_OK);
-    json_error_t je;
-    json_t *root = json_loadb(out.data, out.len, 0, &je);
-    assert_non_null(root);
-    buf_free(&out);
-    return root;
-}
-
-static json_t *at(json_t *v, const char *path)
-{
-    char tmp[256];
-    snprintf(tmp, sizeof tmp, "%s", path);
-    for (char *tok = strtok(tmp, "/"); tok && v; tok = strtok(NULL, "/"))
-        v = json_is_array(v) ? json_array_get(v, (size_t)atoi(tok)) : json_object_get(v, tok);
-    if (!v)
-        print_error("missing %s\n", path);
-    assert_non_null(v);
-    return v;
-}
-
-static double num(json_t *v, const char *path) { return json_number_value(at(v, path)); }
 
 /* Paper Section 4 with eta_AUX = 1 and a 6 % gain: 30 l/min needs more than the cycle's
  * maximum power (crossover 46.8 kW > 30-46 kW), so smart never switches it on and always
@@ -51,18 +22,18 @@ static void paper_conclusion_on_both_cycles(void **state)
         char req[200];
         snprintf(req, sizeof req, "{\"cycle\": \"%s\", \"output\": {\"time_series\": false}}",
                  cycles[i]);
-        json_t *a = run_ok(req);
-        json_t *f30 = at(a, "hho/flows/2");
-        assert_near(num(f30, "flow_lpm"), 30.0, 0.0);
-        assert_near(num(f30, "crossover_power_kw"), 46.80, 0.01);
-        assert_true(num(a, "summary/max_power_kw") < num(f30, "crossover_power_kw"));
-        assert_near(num(f30, "smart/on_time_share"), 0.0, 0.0);
-        assert_near(num(f30, "smart/fuel_saving_g"), 0.0, 0.0);
-        assert_true(num(f30, "always/fuel_saving_g") < 0.0);
+        json_t *a = api_ok(api_simulate, req);
+        json_t *f30 = json_at(a, "hho/flows/2");
+        assert_near(json_num(f30, "flow_lpm"), 30.0, 0.0);
+        assert_near(json_num(f30, "crossover_power_kw"), 46.80, 0.01);
+        assert_true(json_num(a, "summary/max_power_kw") < json_num(f30, "crossover_power_kw"));
+        assert_near(json_num(f30, "smart/on_time_share"), 0.0, 0.0);
+        assert_near(json_num(f30, "smart/fuel_saving_g"), 0.0, 0.0);
+        assert_true(json_num(f30, "always/fuel_saving_g") < 0.0);
         for (size_t f = 0; f < 3; f++) {
-            json_t *fl = json_array_get(at(a, "hho/flows"), f);
-            assert_true(num(fl, "smart/fuel_saving_g") >= 0.0);
-            assert_true(num(fl, "smart/fuel_saving_g") >= num(fl, "always/fuel_saving_g"));
+            json_t *fl = json_array_get(json_at(a, "hho/flows"), f);
+            assert_true(json_num(fl, "smart/fuel_saving_g") >= 0.0);
+            assert_true(json_num(fl, "smart/fuel_saving_g") >= json_num(fl, "always/fuel_saving_g"));
         }
         json_decref(a);
     }
@@ -92,18 +63,18 @@ static double independent_saving_g(json_t *pw, double dt, double flow)
 static void saving_matches_independent_integration(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 2]}");
-    json_t *pw = at(a, "time_series/engine_power_kw");
-    assert_rel(num(a, "hho/flows/0/always/fuel_saving_g"), independent_saving_g(pw, 1.0, 1.0), 0.01);
-    assert_rel(num(a, "hho/flows/1/always/fuel_saving_g"), independent_saving_g(pw, 1.0, 2.0), 0.01);
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 2]}");
+    json_t *pw = json_at(a, "time_series/engine_power_kw");
+    assert_rel(json_num(a, "hho/flows/0/always/fuel_saving_g"), independent_saving_g(pw, 1.0, 1.0), 0.01);
+    assert_rel(json_num(a, "hho/flows/1/always/fuel_saving_g"), independent_saving_g(pw, 1.0, 2.0), 0.01);
     json_decref(a);
-    a = run_ok("{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 5], \"output\": {\"interval_s\": 0.2},"
+    a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 5], \"output\": {\"interval_s\": 0.2},"
                  " \"solver\": {\"dt_s\": 0.2}}");
-    pw = at(a, "time_series/engine_power_kw");
-    assert_rel(num(a, "hho/flows/0/always/fuel_saving_g"), independent_saving_g(pw, 0.2, 1.0), 1e-6);
-    assert_rel(num(a, "hho/flows/1/always/fuel_saving_g"), independent_saving_g(pw, 0.2, 5.0), 1e-6);
+    pw = json_at(a, "time_series/engine_power_kw");
+    assert_rel(json_num(a, "hho/flows/0/always/fuel_saving_g"), independent_saving_g(pw, 0.2, 1.0), 1e-6);
+    assert_rel(json_num(a, "hho/flows/1/always/fuel_saving_g"), independent_saving_g(pw, 0.2, 5.0), 1e-6);
     /* hho_on: one array per flow, 1 where smart runs; at 5 l/min only above 7.8 kW */
-    json_t *on5 = at(a, "time_series/hho_on/1");
+    json_t *on5 = json_at(a, "time_series/hho_on/1");
     assert_int_equal(json_array_size(on5), json_array_size(pw));
     for (size_t k = 0; k < json_array_size(pw); k++)
         if (json_number_value(json_array_get(on5, k)) > 0.5)
@@ -116,15 +87,15 @@ static void saving_matches_independent_integration(void **state)
 static void chain_and_model_source(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"nedc\", \"eta_ice0\": \"model\", \"output\": {\"time_series\": false},"
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"eta_ice0\": \"model\", \"output\": {\"time_series\": false},"
                        " \"eta_aux\": {\"electrolyzer\": 0.5, \"emg\": 0.8, \"battery\": 0.9}}");
-    assert_near(num(a, "inputs/eta_aux/product"), 0.36, 1e-12);
-    assert_string_equal(json_string_value(at(a, "inputs/eta_ice0")), "model");
-    assert_string_equal(json_string_value(at(a, "hho/eta_ice0_source")), "model");
-    assert_rel(num(a, "hho/baseline_fuel_g"), num(a, "summary/fuel_g"), 1e-6);
+    assert_near(json_num(a, "inputs/eta_aux/product"), 0.36, 1e-12);
+    assert_string_equal(json_string_value(json_at(a, "inputs/eta_ice0")), "model");
+    assert_string_equal(json_string_value(json_at(a, "hho/eta_ice0_source")), "model");
+    assert_rel(json_num(a, "hho/baseline_fuel_g"), json_num(a, "summary/fuel_g"), 1e-6);
     /* eq 14 with eta_AUX = 0.36: crossover for 1 l/min at 6 % = 100 m (HHV - 0.36 x 0.32 LHV)
      * / (0.36 x 6) - 0.32 m LHV = 100 x 9.24e-7 x 128.176e6 / 2.16 - 35.48 = 5447.6 W */
-    assert_near(num(a, "hho/flows/0/crossover_power_kw"), 5.4476, 1e-3);
+    assert_near(json_num(a, "hho/flows/0/crossover_power_kw"), 5.4476, 1e-3);
     json_decref(a);
 }
 
@@ -132,17 +103,17 @@ static void chain_and_model_source(void **state)
 static void flow_dependent_gain(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"wltc\", \"output\": {\"time_series\": false},"
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"output\": {\"time_series\": false},"
                        " \"bte_gain\": {\"power_kw\": [5, 40], \"flow_lpm\": [0.5, 2, 5, 10, 30],"
                        " \"gain_pct\": [[1, 1.5], [3, 4], [5, 6], [5.5, 6.5], [6, 7]]}}");
-    double best = num(a, "hho/best_flow/flow_lpm");
+    double best = json_num(a, "hho/best_flow/flow_lpm");
     assert_true(best > 0.5 && best < 30.0);
-    assert_true(num(a, "hho/best_flow/fuel_saving_g") > 0.0);
-    assert_int_equal(json_array_size(at(a, "hho/warnings")), 0);
+    assert_true(json_num(a, "hho/best_flow/fuel_saving_g") > 0.0);
+    assert_int_equal(json_array_size(json_at(a, "hho/warnings")), 0);
     json_decref(a);
-    a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
-    assert_near(num(a, "hho/best_flow/flow_lpm"), 0.1, 0.0);
-    assert_int_equal(json_array_size(at(a, "hho/warnings")), 1);
+    a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    assert_near(json_num(a, "hho/best_flow/flow_lpm"), 0.1, 0.0);
+    assert_int_equal(json_array_size(json_at(a, "hho/warnings")), 1);
     json_decref(a);
 }
 
@@ -150,75 +121,55 @@ static void flow_dependent_gain(void **state)
 static void coupled_answer(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"nedc\", \"coupled\": true, \"output\": {\"time_series\": false}}");
-    assert_true(num(a, "hho/coupled/off_fuel_g") == num(a, "summary/fuel_g"));
-    assert_true(num(a, "hho/coupled/baseline_fuel_g") == num(a, "summary/fuel_g"));
-    assert_int_equal(json_array_size(at(a, "hho/coupled/flows")), 3);
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"coupled\": true, \"output\": {\"time_series\": false}}");
+    assert_true(json_num(a, "hho/coupled/off_fuel_g") == json_num(a, "summary/fuel_g"));
+    assert_true(json_num(a, "hho/coupled/baseline_fuel_g") == json_num(a, "summary/fuel_g"));
+    assert_int_equal(json_array_size(json_at(a, "hho/coupled/flows")), 3);
     /* 30 l/min always loses fuel inside the model too; its electrolyzer would need
      * 3936.24 W x 0.67 = 2637.3 W electrical, the alternator has 1800 - 350 = 1450 W left:
      * supply share 1450 / 2637.3 = 0.5498 (and a warning says so) */
-    assert_true(num(a, "hho/coupled/flows/2/always/fuel_saving_g") < 0.0);
-    assert_near(num(a, "hho/coupled/flows/2/electrolyzer_supply_share"), 0.5498, 1e-4);
-    assert_near(num(a, "hho/coupled/flows/0/electrolyzer_supply_share"), 1.0, 0.0);
-    assert_non_null(strstr(json_string_value(at(a, "hho/warnings/0")), "30 l/min needs more"));
+    assert_true(json_num(a, "hho/coupled/flows/2/always/fuel_saving_g") < 0.0);
+    assert_near(json_num(a, "hho/coupled/flows/2/electrolyzer_supply_share"), 0.5498, 1e-4);
+    assert_near(json_num(a, "hho/coupled/flows/0/electrolyzer_supply_share"), 1.0, 0.0);
+    assert_non_null(strstr(json_string_value(json_at(a, "hho/warnings/0")), "30 l/min needs more"));
     /* the driver still follows the trace with the extra load */
-    assert_true(num(a, "hho/coupled/flows/2/always_speed_rms_error_kmh") < 0.5);
+    assert_true(json_num(a, "hho/coupled/flows/2/always_speed_rms_error_kmh") < 0.5);
     json_decref(a);
-    a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
-    assert_null(json_object_get(at(a, "hho"), "coupled"));
+    a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    assert_null(json_object_get(json_at(a, "hho"), "coupled"));
     json_decref(a);
 }
 
-typedef struct bad_case {
-    const char *req;
-    const char *field;
-    const char *message;
-} bad_case;
-
-static const bad_case bad[] = {
-    {"{\"eta_ice0\": \"measured\"}", "/eta_ice0", "must be a number in (0, 1] or \"model\""},
-    {"{\"eta_aux\": {\"electrolyzer\": 1.2}}", "/eta_aux/electrolyzer", "must be in (0, 1]"},
-    {"{\"eta_aux\": {\"pump\": 0.9}}", "/eta_aux/pump", "unknown field"},
-    {"{\"bte_gain\": {\"constant_pct\": 120}}", "/bte_gain/constant_pct", "must be in [-50, 100]"},
-    {"{\"bte_gain\": {\"constant_pct\": 5, \"power_kw\": [1]}}", "/bte_gain/constant_pct",
+static const api_bad_case bad[] = {
+    {"{\"eta_ice0\": \"measured\"}", -1, "/eta_ice0", "must be a number in (0, 1] or \"model\""},
+    {"{\"eta_aux\": {\"electrolyzer\": 1.2}}", -1, "/eta_aux/electrolyzer", "must be in (0, 1]"},
+    {"{\"eta_aux\": {\"pump\": 0.9}}", -1, "/eta_aux/pump", "unknown field"},
+    {"{\"bte_gain\": {\"constant_pct\": 120}}", -1, "/bte_gain/constant_pct", "must be in [-50, 100]"},
+    {"{\"bte_gain\": {\"constant_pct\": 5, \"power_kw\": [1]}}", -1, "/bte_gain/constant_pct",
      "must not be given with a table"},
-    {"{\"bte_gain\": {\"power_kw\": [1, 2]}}", "/bte_gain/gain_pct", "is required"},
-    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"gain_pct\": [1]}}", "/bte_gain/gain_pct",
+    {"{\"bte_gain\": {\"power_kw\": [1, 2]}}", -1, "/bte_gain/gain_pct", "is required"},
+    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"gain_pct\": [1]}}", -1, "/bte_gain/gain_pct",
      "must have exactly 2 elements"},
-    {"{\"bte_gain\": {\"power_kw\": [2, 1], \"gain_pct\": [1, 2]}}", "/bte_gain/power_kw/1",
+    {"{\"bte_gain\": {\"power_kw\": [2, 1], \"gain_pct\": [1, 2]}}", -1, "/bte_gain/power_kw/1",
      "must be strictly increasing"},
-    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"flow_lpm\": [1, 2], \"gain_pct\": [[1, 2]]}}",
+    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"flow_lpm\": [1, 2], \"gain_pct\": [[1, 2]]}}", -1,
      "/bte_gain/gain_pct", "must be an array of 2 rows"},
-    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"flow_lpm\": [1, 2], \"gain_pct\": [[1, 2], [3]]}}",
+    {"{\"bte_gain\": {\"power_kw\": [1, 2], \"flow_lpm\": [1, 2], \"gain_pct\": [[1, 2], [3]]}}", -1,
      "/bte_gain/gain_pct/1", "must be an array of 2 gains"},
-    {"{\"bte_gain\": {\"power_kw\": [1], \"flow_lpm\": [1], \"gain_pct\": [[\"x\"]]}}",
+    {"{\"bte_gain\": {\"power_kw\": [1], \"flow_lpm\": [1], \"gain_pct\": [[\"x\"]]}}", -1,
      "/bte_gain/gain_pct/0/0", "must be a number"},
-    {"{\"bte_gain\": {\"slope\": 1}}", "/bte_gain/slope", "unknown field"},
-    {"{\"bte_gain\": 6}", "/bte_gain", "must be an object"},
-    {"{\"coupled\": \"yes\"}", "/coupled", "must be a boolean"},
-    {"{\"best_flow_range_lpm\": [5, 1]}", "/best_flow_range_lpm", "low < high"},
-    {"{\"best_flow_range_lpm\": [0, 1]}", "/best_flow_range_lpm/0", "must be in (0, 1000]"},
-    {"{\"best_flow_range_lpm\": [1]}", "/best_flow_range_lpm", "must have exactly 2 elements"},
+    {"{\"bte_gain\": {\"slope\": 1}}", -1, "/bte_gain/slope", "unknown field"},
+    {"{\"bte_gain\": 6}", -1, "/bte_gain", "must be an object"},
+    {"{\"coupled\": \"yes\"}", -1, "/coupled", "must be a boolean"},
+    {"{\"best_flow_range_lpm\": [5, 1]}", -1, "/best_flow_range_lpm", "low < high"},
+    {"{\"best_flow_range_lpm\": [0, 1]}", -1, "/best_flow_range_lpm/0", "must be in (0, 1000]"},
+    {"{\"best_flow_range_lpm\": [1]}", -1, "/best_flow_range_lpm", "must have exactly 2 elements"},
 };
 
 static void every_bad_input_rule(void **state)
 {
     (void)state;
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        buf out = BUF_INIT;
-        jr_ctx err;
-        jr_init(&err);
-        hs_status st = api_simulate(bad[i].req, strlen(bad[i].req), &out, &err);
-        if (st == HS_OK || err.nerrors == 0 || strcmp(err.errors[0].field, bad[i].field) != 0 ||
-            !strstr(err.errors[0].message, bad[i].message)) {
-            print_error("case %zu %s: got status %d field '%s' message '%s'\n", i, bad[i].req, st,
-                        err.nerrors ? err.errors[0].field : "",
-                        err.nerrors ? err.errors[0].message : "");
-            fail();
-        }
-        assert_int_equal(problem_kind_of(problem_code_of(&err))->http_status, 400);
-        buf_free(&out);
-    }
+    api_check_bad(api_simulate, bad, sizeof bad / sizeof bad[0]);
 }
 
 int main(void)

@@ -3,6 +3,8 @@
  * options. The model's physics is tested in the core's own tests. */
 #include "hs_test.h"
 
+#include "hs_api_test.h"
+
 #include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,62 +12,29 @@
 #include "api.h"
 #include "problem.h"
 
-static json_t *run_ok(const char *req)
-{
-    buf out = BUF_INIT;
-    jr_ctx err;
-    jr_init(&err);
-    hs_status st = api_simulate(req, strlen(req), &out, &err);
-    if (st != HS_OK)
-        print_error("unexpected error %s: %s\n", err.nerrors ? err.errors[0].field : "?",
-                    err.nerrors ? err.errors[0].message : "?");
-    assert_int_equal(st, HS_OK);
-    json_error_t je;
-    json_t *root = json_loadb(out.data, out.len, 0, &je);
-    if (!root)
-        print_error("answer is not JSON: %s at %d\n", je.text, je.position);
-    assert_non_null(root);
-    buf_free(&out);
-    return root;
-}
-
-static json_t *at(json_t *v, const char *path)
-{
-    char tmp[256];
-    snprintf(tmp, sizeof tmp, "%s", path);
-    for (char *tok = strtok(tmp, "/"); tok && v; tok = strtok(NULL, "/"))
-        v = json_is_array(v) ? json_array_get(v, (size_t)atoi(tok)) : json_object_get(v, tok);
-    if (!v)
-        print_error("missing %s\n", path);
-    assert_non_null(v);
-    return v;
-}
-
-static double num(json_t *v, const char *path) { return json_number_value(at(v, path)); }
-
 /* The preset echoed in API units equals the published data of the reference car (issue 3:
  * 1248 cm3, 69.6 x 82 mm, 5 gears 3.909 ... 0.767, final drive 3.563, idle 850 rpm). */
 static void preset_echo_in_api_units(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
-    json_t *v = at(a, "inputs/vehicle");
-    assert_string_equal(json_string_value(at(v, "name")), "segment-b-diesel");
-    assert_near(num(v, "displacement_cm3"), 1248.0, 1e-9);
-    assert_near(num(v, "bore_mm"), 69.6, 1e-9);
-    assert_near(num(v, "stroke_mm"), 82.0, 1e-9);
-    assert_near(num(v, "idle_speed_rpm"), 850.0, 1e-6);
-    assert_near(num(v, "mass_kg"), 1250.0, 0.0);
-    assert_int_equal(json_array_size(at(v, "gear_ratio")), 5);
-    assert_near(num(v, "gear_ratio/0"), 3.909, 1e-12);
-    assert_near(num(v, "gear_ratio/4"), 0.767, 1e-12);
-    assert_near(num(v, "final_drive_ratio"), 3.563, 1e-12);
-    assert_near(num(v, "alternator_eff"), 0.67, 1e-12);
-    assert_near(num(v, "electrical_load_w"), 350.0, 1e-12);
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    json_t *v = json_at(a, "inputs/vehicle");
+    assert_string_equal(json_string_value(json_at(v, "name")), "segment-b-diesel");
+    assert_near(json_num(v, "displacement_cm3"), 1248.0, 1e-9);
+    assert_near(json_num(v, "bore_mm"), 69.6, 1e-9);
+    assert_near(json_num(v, "stroke_mm"), 82.0, 1e-9);
+    assert_near(json_num(v, "idle_speed_rpm"), 850.0, 1e-6);
+    assert_near(json_num(v, "mass_kg"), 1250.0, 0.0);
+    assert_int_equal(json_array_size(json_at(v, "gear_ratio")), 5);
+    assert_near(json_num(v, "gear_ratio/0"), 3.909, 1e-12);
+    assert_near(json_num(v, "gear_ratio/4"), 0.767, 1e-12);
+    assert_near(json_num(v, "final_drive_ratio"), 3.563, 1e-12);
+    assert_near(json_num(v, "alternator_eff"), 0.67, 1e-12);
+    assert_near(json_num(v, "electrical_load_w"), 350.0, 1e-12);
     /* CO2MPAS gbp10 for Tmax = 200 N m: 5.16e-5 + 2.45e-6 x 200 = 5.4e-4 N m/rpm */
-    assert_rel(num(v, "gearbox_drag_nm_per_rpm"), 5.4e-4, 0.01);
-    assert_near(num(v, "fuel_density_kg_l"), 0.832, 1e-12);
-    assert_string_equal(json_string_value(at(a, "inputs/cycle")), "nedc");
+    assert_rel(json_num(v, "gearbox_drag_nm_per_rpm"), 5.4e-4, 0.01);
+    assert_near(json_num(v, "fuel_density_kg_l"), 0.832, 1e-12);
+    assert_string_equal(json_string_value(json_at(a, "inputs/cycle")), "nedc");
     assert_null(json_object_get(a, "time_series"));
     json_decref(a);
 }
@@ -76,19 +45,19 @@ static void preset_echo_in_api_units(void **state)
 static void summary_units(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
-    json_t *s = at(a, "summary");
-    double km = num(s, "distance_km"), g = num(s, "fuel_g");
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    json_t *s = json_at(a, "summary");
+    double km = json_num(s, "distance_km"), g = json_num(s, "fuel_g");
     assert_near(km, 11.013, 0.11);
-    assert_rel(num(s, "fuel_l_100km"), g / 832.0 / km * 100.0, 1e-9);
-    assert_rel(num(s, "co2_g_km"), g * 3.16 / km, 1e-9);
-    assert_near(num(s, "duration_s"), 1180.0, 1e-9);
+    assert_rel(json_num(s, "fuel_l_100km"), g / 832.0 / km * 100.0, 1e-9);
+    assert_rel(json_num(s, "co2_g_km"), g * 3.16 / km, 1e-9);
+    assert_near(json_num(s, "duration_s"), 1180.0, 1e-9);
     /* the break-even grid runs 0.1 kW .. the cycle's maximum power */
-    json_t *c0 = at(a, "break_even/curves/0");
-    size_t np = json_array_size(at(c0, "power_kw"));
-    assert_near(num(c0, "power_kw/0"), 0.1, 1e-12);
-    double top = json_number_value(json_array_get(at(c0, "power_kw"), np - 1));
-    double pmax = num(a, "break_even/max_power_kw");
+    json_t *c0 = json_at(a, "break_even/curves/0");
+    size_t np = json_array_size(json_at(c0, "power_kw"));
+    assert_near(json_num(c0, "power_kw/0"), 0.1, 1e-12);
+    double top = json_number_value(json_array_get(json_at(c0, "power_kw"), np - 1));
+    double pmax = json_num(a, "break_even/max_power_kw");
     assert_true(top >= pmax - 1e-9 && top < pmax + 0.1 + 1e-9);
     json_decref(a);
 }
@@ -98,19 +67,19 @@ static void summary_units(void **state)
 static void series_and_breakeven_along_cycle(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 30]}");
-    json_t *ts = at(a, "time_series");
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"hho_flows_lpm\": [1, 30]}");
+    json_t *ts = json_at(a, "time_series");
     const char *cols[] = {"t_s", "v_ref_kmh", "v_kmh", "gear", "clutch", "engine_speed_rpm",
                           "engine_torque_nm", "engine_power_kw", "fuel_g_s", "bte", "p_im_bar",
                           "p_em_bar", "t_im_k", "t_em_k"};
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++)
-        assert_int_equal(json_array_size(at(ts, cols[i])), 1801);
-    assert_near(num(ts, "t_s/1800"), 1800.0, 1e-9);
-    json_t *be = at(ts, "breakeven_gain_pct");
+        assert_int_equal(json_array_size(json_at(ts, cols[i])), 1801);
+    assert_near(json_num(ts, "t_s/1800"), 1800.0, 1e-9);
+    json_t *be = json_at(ts, "breakeven_gain_pct");
     assert_int_equal(json_array_size(be), 2);
     size_t positive = 0;
     for (size_t i = 0; i < 1801; i++) {
-        double p_kw = json_number_value(json_array_get(at(ts, "engine_power_kw"), i));
+        double p_kw = json_number_value(json_array_get(json_at(ts, "engine_power_kw"), i));
         json_t *g1 = json_array_get(json_array_get(be, 0), i);
         json_t *g30 = json_array_get(json_array_get(be, 1), i);
         if (p_kw <= 0.0) {
@@ -146,8 +115,8 @@ static void vehicle_units_round_trip(void **state)
     json_t *req = json_pack("{s:o, s:s, s:{s:b}}", "vehicle", over, "cycle", "nedc", "output",
                             "time_series", 0);
     char *txt = json_dumps(req, 0);
-    json_t *a = run_ok(txt);
-    json_t *back = at(a, "inputs/vehicle");
+    json_t *a = api_ok(api_simulate, txt);
+    json_t *back = json_at(a, "inputs/vehicle");
     const char *k;
     json_t *val;
     json_object_foreach(orig, k, val) {
@@ -174,11 +143,11 @@ static void vehicle_units_round_trip(void **state)
 static void vehicle_override(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false},"
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false},"
                        " \"vehicle\": {\"mass_kg\": 1400, \"idle_speed_rpm\": 900}}");
-    assert_near(num(a, "inputs/vehicle/mass_kg"), 1400.0, 0.0);
-    assert_near(num(a, "inputs/vehicle/idle_speed_rpm"), 900.0, 1e-6);
-    assert_string_equal(json_string_value(at(a, "inputs/vehicle/name")), "custom");
+    assert_near(json_num(a, "inputs/vehicle/mass_kg"), 1400.0, 0.0);
+    assert_near(json_num(a, "inputs/vehicle/idle_speed_rpm"), 900.0, 1e-6);
+    assert_string_equal(json_string_value(json_at(a, "inputs/vehicle/name")), "custom");
     json_decref(a);
 }
 
@@ -187,12 +156,12 @@ static void vehicle_override(void **state)
 static void custom_cycle(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": {\"t_s\": [0, 10, 30, 40, 45], \"v_kmh\": [0, 36, 36, 0, 0],"
+    json_t *a = api_ok(api_simulate, "{\"cycle\": {\"t_s\": [0, 10, 30, 40, 45], \"v_kmh\": [0, 36, 36, 0, 0],"
                        " \"grade_pct\": [2, 2, 2, 2, 2]}, \"output\": {\"interval_s\": 5}}");
-    assert_near(num(a, "summary/distance_km"), 0.3, 0.01);
-    assert_near(num(a, "inputs/cycle/v_kmh/1"), 36.0, 1e-9);
-    assert_near(num(a, "inputs/cycle/grade_pct/0"), 2.0, 1e-9);
-    assert_int_equal(json_array_size(at(a, "time_series/t_s")), 10);
+    assert_near(json_num(a, "summary/distance_km"), 0.3, 0.01);
+    assert_near(json_num(a, "inputs/cycle/v_kmh/1"), 36.0, 1e-9);
+    assert_near(json_num(a, "inputs/cycle/grade_pct/0"), 2.0, 1e-9);
+    assert_int_equal(json_array_size(json_at(a, "time_series/t_s")), 10);
     json_decref(a);
 }
 
@@ -203,41 +172,34 @@ static void custom_cycle(void **state)
 static void wltc_in_gtr15_gears(void **state)
 {
     (void)state;
-    json_t *a = run_ok("{\"cycle\": \"wltc\", \"output\": {\"time_series\": false}}");
-    json_t *s = at(a, "summary");
-    assert_string_equal(json_string_value(at(s, "gear_source")), "gtr15");
-    assert_between(num(s, "fuel_l_100km"), 4.0, 5.4);
-    assert_between(num(s, "max_power_kw"), 36.0, 46.0);
-    assert_true(num(s, "max_power_t_s") >= 1478.0);
-    assert_true(num(s, "max_power_kw") < 46.8);
-    assert_true(num(s, "speed_rms_error_kmh") < 0.5);
-    assert_true(num(s, "within_tolerance_share") >= 0.99);
-    assert_between(num(s, "gtr15_average_gear"), 1.0, 5.0);
-    double wltc_peak = num(s, "max_power_kw");
+    json_t *a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"output\": {\"time_series\": false}}");
+    json_t *s = json_at(a, "summary");
+    assert_string_equal(json_string_value(json_at(s, "gear_source")), "gtr15");
+    assert_between(json_num(s, "fuel_l_100km"), 4.0, 5.4);
+    assert_between(json_num(s, "max_power_kw"), 36.0, 46.0);
+    assert_true(json_num(s, "max_power_t_s") >= 1478.0);
+    assert_true(json_num(s, "max_power_kw") < 46.8);
+    assert_true(json_num(s, "speed_rms_error_kmh") < 0.5);
+    assert_true(json_num(s, "within_tolerance_share") >= 0.99);
+    assert_between(json_num(s, "gtr15_average_gear"), 1.0, 5.0);
+    double wltc_peak = json_num(s, "max_power_kw");
     json_decref(a);
-    a = run_ok("{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
-    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "cycle");
-    assert_true(num(a, "summary/max_power_kw") < wltc_peak);
+    a = api_ok(api_simulate, "{\"cycle\": \"nedc\", \"output\": {\"time_series\": false}}");
+    assert_string_equal(json_string_value(json_at(a, "summary/gear_source")), "cycle");
+    assert_true(json_num(a, "summary/max_power_kw") < wltc_peak);
     json_decref(a);
-    a = run_ok("{\"cycle\": \"wltc\", \"gearshift\": \"speed-rule\", \"output\": {\"time_series\": false}}");
-    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "speed-rule");
+    a = api_ok(api_simulate, "{\"cycle\": \"wltc\", \"gearshift\": \"speed-rule\", \"output\": {\"time_series\": false}}");
+    assert_string_equal(json_string_value(json_at(a, "summary/gear_source")), "speed-rule");
     json_decref(a);
     /* a trace that is not 1 Hz cannot use Annex 2: the rule drives it and a warning says so */
-    a = run_ok("{\"cycle\": {\"t_s\": [0, 10, 30, 40], \"v_kmh\": [0, 36, 36, 0]},"
+    a = api_ok(api_simulate, "{\"cycle\": {\"t_s\": [0, 10, 30, 40], \"v_kmh\": [0, 36, 36, 0]},"
                " \"output\": {\"time_series\": false}}");
-    assert_string_equal(json_string_value(at(a, "summary/gear_source")), "speed-rule");
-    assert_non_null(strstr(json_string_value(at(a, "summary/warnings/0")), "GTR 15 Annex 2 could not"));
+    assert_string_equal(json_string_value(json_at(a, "summary/gear_source")), "speed-rule");
+    assert_non_null(strstr(json_string_value(json_at(a, "summary/warnings/0")), "GTR 15 Annex 2 could not"));
     json_decref(a);
 }
 
-typedef struct bad_case {
-    const char *req;
-    int code;
-    const char *field;
-    const char *message;
-} bad_case;
-
-static const bad_case bad[] = {
+static const api_bad_case bad[] = {
     {"{\"vehicle\": \"tractor\"}", HS_E_NOT_FOUND, "/vehicle", "no vehicle preset named 'tractor'"},
     {"{\"vehicle\": {\"preset\": \"x\"}}", HS_E_NOT_FOUND, "/vehicle/preset", "no vehicle preset"},
     {"{\"vehicle\": 3}", HS_E_INVALID, "/vehicle", "must be a preset name or an object"},
@@ -302,23 +264,7 @@ static const bad_case bad[] = {
 static void every_bad_input_rule(void **state)
 {
     (void)state;
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        buf out = BUF_INIT;
-        jr_ctx err;
-        jr_init(&err);
-        hs_status st = api_simulate(bad[i].req, strlen(bad[i].req), &out, &err);
-        if (st == HS_OK || err.nerrors == 0 || problem_code_of(&err) != bad[i].code ||
-            strcmp(err.errors[0].field, bad[i].field) != 0 ||
-            !strstr(err.errors[0].message, bad[i].message)) {
-            print_error("case %zu %s: got status %d code %d field '%s' message '%s'\n", i,
-                        bad[i].req, st, err.nerrors ? problem_code_of(&err) : -1,
-                        err.nerrors ? err.errors[0].field : "",
-                        err.nerrors ? err.errors[0].message : "");
-            fail();
-        }
-        assert_int_equal(out.len, 0);
-        buf_free(&out);
-    }
+    api_check_bad(api_simulate, bad, sizeof bad / sizeof bad[0]);
 }
 
 /* CSV: a header row naming the columns, then one row per sample. */

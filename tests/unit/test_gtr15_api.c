@@ -2,6 +2,8 @@
  * preset vehicle, a custom cycle) and every bad-input rule with its JSON Pointer. */
 #include "hs_test.h"
 
+#include "hs_api_test.h"
+
 #include <jansson.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -18,22 +20,6 @@
     " \"p_kw\": [8.2,18.1,27.2,35.3,42.4,49.2,55.3,60.6,65.9,65.9,64.7,61.9]},"               \
     " \"n_min_drive_set_rpm\": 1325, \"safety_margin\": 0.1, \"kr\": 1.03}"
 
-static json_t *ok_answer(const char *req)
-{
-    buf out = BUF_INIT;
-    jr_ctx err;
-    jr_init(&err);
-    hs_status st = api_gearshift(req, strlen(req), &out, &err);
-    if (st != HS_OK)
-        print_error("unexpected error %s: %s\n", err.errors[0].field, err.errors[0].message);
-    assert_int_equal(st, HS_OK);
-    json_error_t je;
-    json_t *root = json_loadb(out.data, out.len, 0, &je);
-    assert_non_null(root);
-    buf_free(&out);
-    return root;
-}
-
 static double sum_num(json_t *a, const char *key)
 {
     json_t *v = json_object_get(json_object_get(a, "summary"), key);
@@ -46,7 +32,7 @@ static double sum_num(json_t *a, const char *key)
 static void issue_example_case6(void **state)
 {
     (void)state;
-    json_t *a = ok_answer("{\"cycle\": \"wltc-class3b\", \"vehicle\": {\"gtr15\": " CASE6_GTR15 "}}");
+    json_t *a = api_ok(api_gearshift, "{\"cycle\": \"wltc-class3b\", \"vehicle\": {\"gtr15\": " CASE6_GTR15 "}}");
     assert_near(sum_num(a, "n_max1"), 6374.11, 0.006);
     assert_near(sum_num(a, "n_max2"), 4398.55, 0.006);
     assert_near(sum_num(a, "n_max3"), 6060.15, 0.006);
@@ -81,7 +67,7 @@ static void issue_example_case6(void **state)
                         "gtr15");
     json_decref(a);
     /* without p_rated and n_rated the curve's maximum is used: 65.9 kW at 5000 rpm */
-    a = ok_answer("{\"vehicle\": {\"gtr15\": {\"n_idle_rpm\": 800, \"test_mass_kg\": 1020,"
+    a = api_ok(api_gearshift, "{\"vehicle\": {\"gtr15\": {\"n_idle_rpm\": 800, \"test_mass_kg\": 1020,"
                   " \"f0_n\": 76.76, \"f1_n_per_kmh\": 0.516, \"f2_n_per_kmh2\": 0.03,"
                   " \"ndv_rpm_per_kmh\": [138.31, 72.57, 45.75, 33.5, 24.46],"
                   " \"full_load\": {\"n_rpm\": [1000,1500,2000,2500,3000,3500,4000,4500,5000,5500,6000,6500],"
@@ -96,12 +82,12 @@ static void issue_example_case6(void **state)
 static void preset_and_custom_cycle(void **state)
 {
     (void)state;
-    json_t *a = ok_answer("{\"vehicle\": \"segment-b-diesel\", \"cycle\": \"wltc-class2\"}");
+    json_t *a = api_ok(api_gearshift, "{\"vehicle\": \"segment-b-diesel\", \"cycle\": \"wltc-class2\"}");
     assert_between(sum_num(a, "average_gear"), 2.0, 5.0);
     assert_string_equal(json_string_value(json_object_get(json_object_get(a, "inputs"), "vehicle")),
                         "segment-b-diesel");
     json_decref(a);
-    a = ok_answer("{\"vehicle\": {\"gtr15\": " CASE6_GTR15 "}, \"cycle\": {\"t_s\": [0,1,2,3,4,5,6,7,8,9],"
+    a = api_ok(api_gearshift, "{\"vehicle\": {\"gtr15\": " CASE6_GTR15 "}, \"cycle\": {\"t_s\": [0,1,2,3,4,5,6,7,8,9],"
                   " \"v_kmh\": [0,0,0,3,8,13,18,22,25,27]}}");
     json_t *g = json_object_get(a, "gear");
     assert_int_equal(json_array_size(g), 10);
@@ -111,13 +97,6 @@ static void preset_and_custom_cycle(void **state)
     json_decref(a);
 }
 
-typedef struct bad_case {
-    const char *req;
-    int code;
-    const char *field;
-    const char *message;
-} bad_case;
-
 /* case 6 with extra members first; the root object is left open */
 #define V6(extra) "{\"vehicle\": {\"gtr15\": {" extra "\"p_rated_kw\": 65.9, \"n_rated_rpm\": 5000," \
     " \"n_idle_rpm\": 800, \"test_mass_kg\": 1020, \"f0_n\": 76.76, \"f1_n_per_kmh\": 0.516,"     \
@@ -125,7 +104,7 @@ typedef struct bad_case {
     " \"full_load\": {\"n_rpm\": [1000,1500,2000,2500,3000,3500,4000,4500,5000,5500,6000,6500],"  \
     " \"p_kw\": [8.2,18.1,27.2,35.3,42.4,49.2,55.3,60.6,65.9,65.9,64.7,61.9]}}}"
 
-static const bad_case bad[] = {
+static const api_bad_case bad[] = {
     {"[]", HS_E_INVALID, "", "must be an object"},
     {"{\"speed\": 1}", HS_E_INVALID, "/speed", "unknown field"},
     {"{\"vehicle\": \"no-such-car\"}", HS_E_NOT_FOUND, "/vehicle", "no-such-car"},
@@ -181,7 +160,7 @@ static const bad_case bad[] = {
 };
 
 /* The expected error is among those recorded (a request may break several rules). */
-static bool has_error(const jr_ctx *err, const bad_case *b)
+static bool has_error(const jr_ctx *err, const api_bad_case *b)
 {
     for (int k = 0; k < err->nerrors; k++)
         if (strncmp(err->errors[k].field, b->field, strlen(b->field)) == 0 &&
@@ -194,7 +173,7 @@ static void bad_inputs(void **state)
 {
     (void)state;
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        const bad_case *b = &bad[i];
+        const api_bad_case *b = &bad[i];
         buf out = BUF_INIT;
         jr_ctx err;
         jr_init(&err);
