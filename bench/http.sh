@@ -4,6 +4,7 @@
 # on WLTC class 3b, summary only and with the full 1 Hz series. Figures: docs/http.md.
 # Environment: BUILD_DIR (default build), DURATION (seconds per endpoint, default 10).
 set -eu
+. tests/lib/serve.sh
 build=${BUILD_DIR:-build}
 dur=${DURATION:-10}
 work=$(mktemp -d)
@@ -11,14 +12,7 @@ pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; rm -rf "$work"' EXIT
 
 # the access log costs one write(2) a request, as in production: keep it, in a file
-"$build/hhosim" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 100); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+HHOSIM=$build/hhosim hs_serve "$work" || true
 [ -n "$base" ] || { echo "http.sh: the daemon did not start" >&2; exit 1; }
 
 post() {   # post NAME BODY: a wrk script posting BODY as JSON

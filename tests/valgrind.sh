@@ -4,6 +4,7 @@
 # operation, then stops on SIGTERM; any memcheck error or definite leak fails it, as does a
 # corpus failure. Prints PASS:/FAIL: lines and one "N passed, N failed" line.
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 work=$(mktemp -d)
 pid=
@@ -12,16 +13,9 @@ cleanup() {
     rm -rf "$work"
 }
 trap cleanup EXIT
-valgrind -q --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite \
-    --show-leak-kinds=definite --error-exitcode=99 --log-file="$work/vg" \
-    "$HHOSIM" serve --listen 127.0.0.1:0 --threads 2 >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 300); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+HS_SERVE_WRAP="valgrind -q --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite
+    --show-leak-kinds=definite --error-exitcode=99 --log-file=$work/vg" HS_SERVE_TRIES=300 \
+    hs_serve "$work" --threads 2
 if [ -z "$base" ]; then
     echo "FAIL: $HHOSIM serve did not start under valgrind"
     cat "$work/log" "$work/vg"

@@ -6,6 +6,7 @@
 #   cd tests/api && BASE_URL=http://host:8080 node --test
 # (the tests that need the program itself are then skipped).
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 api=tests/api
 work=$(mktemp -d)
@@ -39,14 +40,7 @@ else
     grep -v '[║╔╚]' "$work/lint.log" | tail -40
 fi
 
-"$HHOSIM" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 100); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+hs_serve "$work"
 if [ -z "$base" ]; then
     echo "FAIL: $HHOSIM serve did not start"
     cat "$work/log"

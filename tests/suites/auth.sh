@@ -3,6 +3,7 @@
 # the exempt probes; the 401's problem+json and WWW-Authenticate; bad token files refused at
 # start; loopback by default. For tests/run.sh: one PASS:/FAIL: line per check.
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 work=$(mktemp -d)
 pid=
@@ -24,14 +25,7 @@ head -c 32 /dev/urandom | base64 | tr '+/' '-_' | tr -d '=\n' >"$work/token"
 echo >>"$work/token"
 token=$(tr -d '\n' <"$work/token")
 
-"$HHOSIM" serve --listen 127.0.0.1:0 --auth-token-file "$work/token" >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 100); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+hs_serve "$work" --auth-token-file "$work/token"
 if [ -z "$base" ]; then
     ko "the daemon did not start"
     cat "$work/log"

@@ -7,6 +7,7 @@
 # Another instance: BASE_URL=http://host:8080 sh tests/suites/bad.sh (no daemon is started;
 # the command-line half still runs when HHOSIM names a program).
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 work=$(mktemp -d)
 pid=
@@ -22,13 +23,7 @@ if ! command -v node >/dev/null; then
 fi
 base=${BASE_URL:-}
 if [ -z "$base" ]; then
-    "$HHOSIM" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
-    pid=$!
-    for _ in $(seq 100); do
-        base=$(sed -n 's/^listening on //p' "$work/out")
-        [ -n "$base" ] && break
-        sleep 0.1
-    done
+    hs_serve "$work"
     if [ -z "$base" ]; then
         echo "FAIL: $HHOSIM serve did not start"
         cat "$work/log"

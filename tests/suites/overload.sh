@@ -5,6 +5,7 @@
 # ones finish 200; a runaway simulate request is refused 400 limit-exceeded before it runs,
 # with the command line's message. One PASS:/FAIL: line per check.
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 work=$(mktemp -d)
 pid=
@@ -23,14 +24,7 @@ check() {
     if "$@"; then ok "$name"; else ko "$name"; fi
 }
 
-"$HHOSIM" serve --listen 127.0.0.1:0 --threads 1 --queue 1 >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 100); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+hs_serve "$work" --threads 1 --queue 1
 [ -n "$base" ] || { ko "the daemon did not start"; cat "$work/log"; exit 1; }
 post() { curl -s -m 60 -H 'Content-Type: application/json' "$@"; }
 

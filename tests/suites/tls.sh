@@ -5,6 +5,7 @@
 # failing cleanly (and the daemon unharmed), bad key material refused at start.
 # For tests/run.sh: one PASS:/FAIL: line per check.
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 work=$(mktemp -d)
 pid=
@@ -35,16 +36,7 @@ openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:prime256v1 -out "$work/
     >/dev/null 2>&1
 
 start() {   # start FLAGS...: sets pid and base
-    "$HHOSIM" serve --listen 127.0.0.1:0 "$@" >"$work/out" 2>"$work/log" &
-    pid=$!
-    base=
-    for _ in $(seq 100); do
-        base=$(sed -n 's/^listening on //p' "$work/out")
-        [ -n "$base" ] && return 0
-        kill -0 "$pid" 2>/dev/null || break
-        sleep 0.1
-    done
-    return 1
+    hs_serve "$work" "$@"
 }
 stop() {
     kill -TERM "$pid"

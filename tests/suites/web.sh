@@ -7,6 +7,7 @@
 # Prints one PASS:/FAIL: line per check. A missing browser or Node.js is installed when run as
 # root (tools/deps.sh browser, node) and is otherwise a FAIL, never a skip.
 set -u
+. tests/lib/serve.sh
 HHOSIM=${HHOSIM:-build/hhosim}
 BUILD_DIR=${BUILD_DIR:-build}
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
@@ -50,14 +51,7 @@ else
     cat "$work/check.log"
 fi
 
-"$HHOSIM" serve --listen 127.0.0.1:0 >"$work/out" 2>"$work/log" &
-pid=$!
-base=
-for _ in $(seq 100); do
-    base=$(sed -n 's/^listening on //p' "$work/out")
-    [ -n "$base" ] && break
-    sleep 0.1
-done
+hs_serve "$work"
 if [ -z "$base" ]; then
     echo "FAIL: $HHOSIM serve did not start"
     cat "$work/log"

@@ -1,0 +1,20 @@
+# serve.sh - sourced by the suites and benchmarks that need a daemon of their own.
+# hs_serve DIR [FLAGS...]: start `$HHOSIM serve --listen 127.0.0.1:0 FLAGS` in the background
+# (prefixed by $HS_SERVE_WRAP, e.g. valgrind, when set), its stdout in DIR/out and its
+# access log in DIR/log; wait for its "listening on URL" line (up to $HS_SERVE_TRIES tenths
+# of a second, default 100) and set $pid and $base (the URL). Returns 1 if it did not start
+# (it died, or never said where it listens).
+hs_serve() {
+    hs_dir=$1
+    shift
+    ${HS_SERVE_WRAP:-} "$HHOSIM" serve --listen 127.0.0.1:0 "$@" >"$hs_dir/out" 2>"$hs_dir/log" &
+    pid=$!
+    base=
+    for _ in $(seq "${HS_SERVE_TRIES:-100}"); do
+        base=$(sed -n 's/^listening on //p' "$hs_dir/out")
+        [ -n "$base" ] && return 0
+        kill -0 "$pid" 2>/dev/null || return 1
+        sleep 0.1
+    done
+    return 1
+}
