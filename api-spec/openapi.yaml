@@ -33,7 +33,40 @@ tags:
     description: the vehicle presets
   - name: energy
     description: the paper's energy balance (eqs 3-15)
+  - name: dashboard
+    description: the web page at / (docs/web.md) and its embedded assets
 paths:
+  /:
+    get:
+      tags: [dashboard]
+      operationId: dashboard
+      summary: The dashboard, a page that calls this API (embedded in the binary)
+      responses:
+        '200':
+          description: The page.
+          content:
+            text/html:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
+  /assets/{name}:
+    get:
+      tags: [dashboard]
+      operationId: dashboardAsset
+      summary: The dashboard's script and style sheet
+      parameters:
+        - {name: name, in: path, required: true, schema: {type: string, enum: [app.js, app.css]}}
+      responses:
+        '200':
+          description: The asset.
+          content:
+            text/javascript:
+              schema: {type: string}
+            text/css:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
   /healthz:
     get:
       tags: [health]
