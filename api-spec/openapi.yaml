@@ -873,8 +873,8 @@ components:
             duration_s: {type: number, description: 's'}
             distance_km: {type: number, description: 'km'}
             fuel_g: {type: number, description: 'g'}
-            fuel_l_100km: {type: number, description: 'l/100 km'}
-            co2_g_km: {type: number, description: 'g/km'}
+            fuel_l_100km: {type: [number, 'null'], description: 'l/100 km; null when the car did not move (distance 0, e.g. an engine that stalled at once)'}
+            co2_g_km: {type: [number, 'null'], description: 'g/km; null when the distance is 0'}
             max_power_kw: {type: number, description: 'kW'}
             max_power_t_s: {type: number, description: 's'}
             positive_work_kwh: {type: number, description: 'kWh'}

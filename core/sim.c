@@ -34,6 +34,14 @@ enum { CL_OPEN = 0, CL_SLIP = 1, CL_LOCK = 2 };
 #define W_ALT_MIN 10.0
 /* Locked clutch opens below this share of idle speed (stall protection). */
 #define STALL_SHARE 0.9
+/* The engine stalls when a step would end below this share of idle speed (the governor
+ * at full load could not hold it; a sound engine never goes below ~0.9 x idle). The stall
+ * rule (docs/model.md, "Stall"): in that step the driver declutches and the engine runs
+ * down to rest (brake torque -J_e w / h: friction takes its kinetic energy, so the ledger
+ * closes as in any step; no fuel, no alternator torque); it is not restarted: for the rest of the cycle it stays at rest with
+ * no fuel and no alternator torque (the battery carries the electrical load), the clutch
+ * open, and the car rolls and brakes to a stop, never backwards. */
+#define STALL_SPEED_SHARE 0.5
 /* Speed mismatch (share of the gearbox side) below which an open clutch locks at once,
  * momentum conserved: the vehicle's speed then moves by < 0.6 % in any gear. */
 #define SNAP_SHARE 0.03
@@ -402,13 +410,15 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
     double v_ref_next = c->v_ms[0];
     double vs = c->v_ms[0];
     double w = v->idle_speed_rads;
-    int mode = CL_OPEN, gear = 0;
+    int mode = CL_OPEN, gear = 0, stalled = 0;
+    const double w_stall = STALL_SPEED_SHARE * v->idle_speed_rads;
     double shift_left = 0.0, held = 0.0;
     hs_driver drv = {0.0, 0.0};
     double gov_i = 0.0;
     gas g = {v->p_amb_pa, v->p_amb_pa, v->t_amb_k, v->p_amb_pa, 450.0};
 
     hs_sim_summary s = {0};
+    s.stall_t_s = -1.0;
     double ke0 = 0.5 * x.m_v * vs * vs + 0.5 * x.j_e * w * w;
     double sq_err = 0.0, out_time = 0.0, fuel_pos = 0.0;
     unsigned warn = 0;
@@ -623,6 +633,44 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
                 double wc1 = kr * v1;
                 loss_p = (t_cl - hs_gearbox_out(x.eta, drag, t_cl)) * 0.5 * (w_c + wc1);
                 slip_p = t_cl * (0.5 * (w + w1) - 0.5 * (w_c + wc1));
+            }
+        }
+        if (stalled || w1 < w_stall) {
+            /* stall (see STALL_SPEED_SHARE; only an engine too weak for its own idle load,
+             * or a locked step that would take the car below zero speed, gets here): the
+             * driver declutches, the engine runs down to rest within the step (its friction
+             * takes its kinetic energy: negative brake torque), no fuel, no alternator
+             * torque (the battery carries the load); the car rolls free */
+            if (!stalled) {
+                stalled = 1;
+                warn |= HS_SIM_WARN_STALL;
+                s.stall_t_s = t1;
+            }
+            mode = CL_OPEN;
+            if (!(w > 0.0))
+                w = 0.0;
+            t_alt = 0.0;
+            w1 = 0.0;
+            t_e = -x.j_e * w * sk.inv_h;   /* j_e (w1 - w) / h = t_e: friction stops it */
+            t_min = t_e;                           /* no fuel below */
+            loss_p = slip_p = 0.0;
+            sat = a_des > 0.0;
+            double f_av = -f_road;
+            f_brake = f_av - x.m_v * a_des;
+            if (f_brake < 0.0)
+                f_brake = 0.0;
+            a = (f_av - f_brake) * x.inv_m_v;
+            v1 = vs + a * h;
+            if (v1 < 0.0) {
+                /* stopped within the step: the road load (and brakes) took exactly the
+                 * kinetic energy, the brakes hold the car at rest */
+                a = -vs * sk.inv_h;
+                f_brake = f_av - x.m_v * a;
+                if (f_brake < 0.0) {
+                    f_road += f_brake;   /* the road load acted only while rolling */
+                    f_brake = 0.0;
+                }
+                v1 = 0.0;
             }
         }
         double w_mid = 0.5 * (w + w1), v_mid = 0.5 * (vs + v1);

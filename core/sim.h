@@ -82,6 +82,8 @@ typedef struct hs_sim_series {
 #define HS_SIM_WARN_FULL_LOAD  0x2u /* the engine was at full load while behind the trace */
 #define HS_SIM_WARN_REV_LIMIT  0x4u /* the engine reached its rev limit */
 #define HS_SIM_WARN_CLUTCH     0x8u /* the clutch slipped at its torque capacity */
+#define HS_SIM_WARN_STALL     0x10u /* the engine stalled (could not hold half its idle speed)
+                                       and stayed off for the rest of the cycle */
 
 typedef struct hs_sim_summary {
     double duration_s;
@@ -105,6 +107,7 @@ typedef struct hs_sim_summary {
     double alternator_work_j;   /* mechanical input of the alternator */
     double kinetic_change_j;    /* vehicle translation + wheels + gearbox + engine rotation */
     double closure_residual_j;  /* crank - (the other five) */
+    double stall_t_s;           /* when the engine stalled (HS_SIM_WARN_STALL), else -1 */
     unsigned warnings;          /* HS_SIM_WARN_* */
     size_t steps;
 } hs_sim_summary;

@@ -206,6 +206,10 @@ static void sim_write_warnings(jw *w, unsigned flags, const char *note)
         {HS_SIM_WARN_FULL_LOAD, "full_load: the engine was at full load while behind the trace"},
         {HS_SIM_WARN_REV_LIMIT, "rev_limit: the engine reached its rev limit"},
         {HS_SIM_WARN_CLUTCH, "clutch: the clutch slipped at its torque capacity"},
+        {HS_SIM_WARN_STALL, "stall: the engine could not hold idle speed and stalled; it was "
+                            "not restarted: the rest of the cycle ran with the engine off (no "
+                            "fuel, the battery carrying the electrical load, the car coasting "
+                            "and braking to rest)"},
     };
     jw_array_begin(w, "warnings");
     for (size_t i = 0; i < sizeof msgs / sizeof msgs[0]; i++)
