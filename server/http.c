@@ -10,6 +10,7 @@
 #include "http.h"
 
 #include <arpa/inet.h>
+#include <malloc.h>
 #include <microhttpd.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -197,6 +198,13 @@ int http_serve_main(int argc, char **argv)
     pthread_sigmask(SIG_BLOCK, &set, NULL);
     signal(SIGPIPE, SIG_IGN);   /* a client that hangs up must not kill the daemon */
 
+#ifdef M_ARENA_MAX
+    /* One thread per connection would give glibc one malloc arena per thread: under 256
+     * connections each keeps its freed blocks, and RSS grew 15 % from 10k to 200k requests
+     * (tests/soak). The computations that allocate run at most --threads at once, so as many
+     * arenas are enough (M_ARENA_MAX is glibc's; elsewhere the allocator decides). */
+    mallopt(M_ARENA_MAX, s->opts.threads > 0 ? s->opts.threads : 2);
+#endif
     http_metrics_init(&s->metrics);
     atomic_init(&s->draining, false);
     if (load_secrets(s) != 0) {
