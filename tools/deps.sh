@@ -40,6 +40,14 @@ for p in $pkgs; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||
         missing="$missing $p"
 done
+# Debian's nodejs comes without npm (a Node.js from elsewhere brings its own): the test
+# suites run `npm ci`, so ask for Debian's npm only when no npm is there at all
+case " $pkgs " in
+*" nodejs "*)
+    if ! command -v npm >/dev/null 2>&1 && ! echo "$missing" | grep -qw npm; then
+        missing="$missing npm"
+    fi ;;
+esac
 [ -z "$missing" ] && exit 0
 if [ "$mode" = ensure ] && [ "$(id -u)" != 0 ]; then
     echo "missing Debian packages:$missing" >&2
