@@ -344,6 +344,29 @@ static void record_flow(hs_sim_series *s, size_t k, const sample *m)
     put(s, k, s->bte, m->bte);
 }
 
+/* The vehicle free of the engine for a step (clutch open or slipping, or the engine stalled):
+ * driving force f_av, the brakes taking what the demanded acceleration a_des leaves; returns
+ * the end speed and sets *a and *f_brake. A car stopped within the step ends at exactly 0
+ * (set, not computed: vs + (-vs / h) h may round below 0), *f_brake then being whatever
+ * takes the rest of its momentum, negative if the road load alone would have stopped it. */
+static inline double roll(const ctx *x, double f_av, double a_des, double vs, double h,
+                          double inv_h, double *a, double *f_brake)
+{
+    double fb = f_av - x->m_v * a_des;
+    if (fb < 0.0)
+        fb = 0.0;
+    double acc = (f_av - fb) * x->inv_m_v;
+    double v1 = vs + acc * h;
+    if (v1 < 0.0) {
+        acc = -vs * inv_h;
+        fb = f_av - x->m_v * acc;
+        v1 = 0.0;
+    }
+    *a = acc;
+    *f_brake = fb;
+    return v1;
+}
+
 hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *o,
                      hs_sim_series *series, hs_sim_summary *out, hs_diag *d)
 {
@@ -617,18 +640,7 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             double f_av = -f_road;
             if (mode == CL_SLIP)
                 f_av += kr * hs_gearbox_out(x.eta, drag, t_cl);
-            f_brake = f_av - x.m_v * a_des;
-            if (f_brake < 0.0)
-                f_brake = 0.0;
-            a = (f_av - f_brake) * x.inv_m_v;
-            v1 = vs + a * h;
-            if (v1 < 0.0) {
-                /* the brakes stop the car within the step, and no further (v1 set, not
-                 * computed: vs + (-vs / h) h may round below 0) */
-                a = -vs * sk.inv_h;
-                f_brake = f_av - x.m_v * a;
-                v1 = 0.0;
-            }
+            v1 = roll(&x, f_av, a_des, vs, h, sk.inv_h, &a, &f_brake);
             if (mode == CL_SLIP) {
                 double wc1 = kr * v1;
                 loss_p = (t_cl - hs_gearbox_out(x.eta, drag, t_cl)) * 0.5 * (w_c + wc1);
@@ -655,22 +667,12 @@ hs_status hs_sim_run(const hs_vehicle *v, const hs_cycle *c, const hs_sim_opts *
             t_min = t_e;                           /* no fuel below */
             loss_p = slip_p = 0.0;
             sat = a_des > 0.0;
-            double f_av = -f_road;
-            f_brake = f_av - x.m_v * a_des;
-            if (f_brake < 0.0)
+            v1 = roll(&x, -f_road, a_des, vs, h, sk.inv_h, &a, &f_brake);
+            if (f_brake < 0.0) {
+                /* stopped within the step by the road load alone: it took exactly the
+                 * kinetic energy and acted only while rolling; the brakes hold the car */
+                f_road += f_brake;
                 f_brake = 0.0;
-            a = (f_av - f_brake) * x.inv_m_v;
-            v1 = vs + a * h;
-            if (v1 < 0.0) {
-                /* stopped within the step: the road load (and brakes) took exactly the
-                 * kinetic energy, the brakes hold the car at rest */
-                a = -vs * sk.inv_h;
-                f_brake = f_av - x.m_v * a;
-                if (f_brake < 0.0) {
-                    f_road += f_brake;   /* the road load acted only while rolling */
-                    f_brake = 0.0;
-                }
-                v1 = 0.0;
             }
         }
         double w_mid = 0.5 * (w + w1), v_mid = 0.5 * (vs + v1);
