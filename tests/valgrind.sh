@@ -5,14 +5,7 @@
 # corpus failure. Prints PASS:/FAIL: lines and one "N passed, N failed" line.
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
+hs_suite
 HS_SERVE_WRAP="valgrind -q --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite
     --show-leak-kinds=definite --error-exitcode=99 --log-file=$work/vg" HS_SERVE_TRIES=300 \
     hs_serve "$work" --threads 2

@@ -1,4 +1,17 @@
 # serve.sh - sourced by the suites and benchmarks that need a daemon of their own.
+# hs_suite: the common start of such a script: HHOSIM defaults to build/hhosim, $work is a
+# fresh temporary folder, and on exit the daemon in $pid (if any) is killed and $work removed
+# (a script with more to clean defines its own trap and calls hs_cleanup from it).
+hs_suite() {
+    HHOSIM=${HHOSIM:-build/hhosim}
+    work=$(mktemp -d)
+    pid=
+    trap hs_cleanup EXIT
+}
+hs_cleanup() {
+    [ -n "${pid:-}" ] && kill -9 "$pid" 2>/dev/null
+    rm -rf "$work"
+}
 # hs_serve DIR [FLAGS...]: start `$HHOSIM serve --listen 127.0.0.1:0 FLAGS` in the background
 # (prefixed by $HS_SERVE_WRAP, e.g. valgrind, when set), its stdout in DIR/out and its
 # access log in DIR/log; wait for its "listening on URL" line (up to $HS_SERVE_TRIES tenths

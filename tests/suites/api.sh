@@ -7,15 +7,8 @@
 # (the tests that need the program itself are then skipped).
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
+hs_suite
 api=tests/api
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
 
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
     echo "FAIL: api suite needs node and npm (tools/deps.sh install test)"

@@ -4,14 +4,7 @@
 # start; loopback by default. For tests/run.sh: one PASS:/FAIL: line per check.
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
+hs_suite
 ok() { echo "PASS: auth: $1"; }
 ko() { echo "FAIL: auth: $1"; }
 check() {   # check NAME COMMAND...

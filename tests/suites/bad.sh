@@ -8,14 +8,7 @@
 # the command-line half still runs when HHOSIM names a program).
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
+hs_suite
 
 if ! command -v node >/dev/null; then
     echo "FAIL: bad-request corpus needs node (tools/deps.sh install test)"

@@ -6,14 +6,11 @@
 # with the command line's message. One PASS:/FAIL: line per check.
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
-work=$(mktemp -d)
-pid=
+hs_suite
 kids=
 cleanup() {
     for k in $kids; do kill "$k" 2>/dev/null; done
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
+    hs_cleanup
 }
 trap cleanup EXIT
 ok() { echo "PASS: overload: $1"; }

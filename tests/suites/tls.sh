@@ -6,14 +6,7 @@
 # For tests/run.sh: one PASS:/FAIL: line per check.
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
+hs_suite
 ok() { echo "PASS: tls: $1"; }
 ko() { echo "FAIL: tls: $1"; }
 check() {

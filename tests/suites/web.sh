@@ -8,16 +8,9 @@
 # root (tools/deps.sh browser, node) and is otherwise a FAIL, never a skip.
 set -u
 . tests/lib/serve.sh
-HHOSIM=${HHOSIM:-build/hhosim}
+hs_suite
 BUILD_DIR=${BUILD_DIR:-build}
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-work=$(mktemp -d)
-pid=
-cleanup() {
-    [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
-    rm -rf "$work"
-}
-trap cleanup EXIT
 
 command -v node >/dev/null && command -v npm >/dev/null || sh tools/deps.sh ensure node >&2
 [ -x "$CHROMIUM" ] || sh tools/deps.sh ensure browser >&2
